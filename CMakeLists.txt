@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(skyherd VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SKYHERD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKYHERD_BUILD_BENCH "Build the benchmarks" ON)
+
+# Same bits on every run and thread count: no fused multiply-add contraction,
+# no fast-math anywhere.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(SKYHERD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(agents)
+add_subdirectory(engine)
+add_subdirectory(controllers)
+add_subdirectory(scenarios)
+add_subdirectory(apps)
+add_subdirectory(tests)
+if(SKYHERD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,50 @@
+#include "agents/caps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace skyherd {
+
+namespace {
+
+// Scales the horizontal part of x to norm at most max_hor and clamps z.
+Vec3 saturate(const Vec3& x, double max_hor, double max_up, double max_down) {
+  Vec3 out = x;
+  const double hor = std::hypot(x.x(), x.y());
+  if (hor > max_hor) {
+    const double s = max_hor / hor;
+    out.x() *= s;
+    out.y() *= s;
+  }
+  out.z() = std::clamp(x.z(), -max_down, max_up);
+  return out;
+}
+
+bool within(const Vec3& x, double max_hor, double max_up, double max_down, double tol) {
+  return std::hypot(x.x(), x.y()) <= max_hor + tol && x.z() <= max_up + tol &&
+         x.z() >= -max_down - tol;
+}
+
+}  // namespace
+
+Vec3 saturate_velocity(const MotionLimits& lim, const Vec3& v) {
+  return saturate(v, lim.v_max_hor_mps, lim.v_max_up_mps, lim.v_max_down_mps);
+}
+
+Vec3 saturate_acceleration(const MotionLimits& lim, const Vec3& a) {
+  return saturate(a, lim.a_max_hor_mps2, lim.a_max_up_mps2, lim.a_max_down_mps2);
+}
+
+Vec3 track_velocity(const MotionLimits& lim, const Vec3& v_ref, const Vec3& v, double tau_s) {
+  return saturate_acceleration(lim, (saturate_velocity(lim, v_ref) - v) / tau_s);
+}
+
+bool velocity_within_caps(const MotionLimits& lim, const Vec3& v, double tol) {
+  return within(v, lim.v_max_hor_mps, lim.v_max_up_mps, lim.v_max_down_mps, tol);
+}
+
+bool acceleration_within_caps(const MotionLimits& lim, const Vec3& a, double tol) {
+  return within(a, lim.a_max_hor_mps2, lim.a_max_up_mps2, lim.a_max_down_mps2, tol);
+}
+
+}  // namespace skyherd

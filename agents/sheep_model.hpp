@@ -1,0 +1,73 @@
+#pragma once
+// The paper's reference-velocity sheep model (section 3), as pure functions
+// over plain data: the world's step and the navigator's internal model both
+// call SheepModel::accelerations, so there is one implementation of it.
+#include <vector>
+
+#include "core/limits.hpp"
+#include "core/scenario.hpp"
+#include "core/spatial_grid.hpp"
+#include "core/vec.hpp"
+
+namespace skyherd {
+
+// The agents one sheep-model evaluation sees: sheep 0..n-1 and, when
+// navigator_p_m is not null, the navigator.
+struct SheepPopulation {
+  const Vec3* p_m = nullptr;
+  const Vec3* v_mps = nullptr;
+  int n = 0;
+  const Vec3* navigator_p_m = nullptr;
+};
+
+// The four interaction terms of eq. (vsref), unweighted.
+struct SheepTerms {
+  Vec3 coh = Vec3::Zero();  // eq. (v_coh) [m]
+  Vec3 sep = Vec3::Zero();  // eq. (v_sep) [1/m^2]
+  Vec3 ali = Vec3::Zero();  // alignment mean with w_v resting neighbours [m/s]
+  Vec3 esc = Vec3::Zero();  // evasion [1/m^2]
+};
+
+// Smoothed inflated distance of eqs. (infl_dist), (infl_smooth):
+// sqrt(max(d - 2 r_safe, 0)^2 + delta^2).
+double smoothed_inflated_distance(double d_m, double r_safe_m, double delta_m);
+
+// Terms of sheep i from its observation: the indices of the sheep it sees
+// (excluding itself) and whether it sees the navigator.
+SheepTerms sheep_terms(const SheepModelParams& m, double r_safe_m, const SheepPopulation& pop,
+                       int i, const std::vector<int>& seen_sheep, bool sees_navigator);
+
+// v_ref = w_coh v_coh + w_sep v_sep + w_ali v_ali + w_esc v_esc.
+Vec3 reference_velocity(const SheepModelParams& m, const SheepTerms& t);
+
+class SheepModel {
+ public:
+  SheepModel(const SheepModelParams& params, const MotionLimits& limits, double r_safe_m,
+             double sensing_radius_m);
+
+  // Observation of sheep i (eq. (obs)): the sheep within R_s, in a fixed
+  // order, and whether the navigator is within R_s. Valid after prepare().
+  void observe(const SheepPopulation& pop, int i, std::vector<int>* seen_sheep,
+               bool* sees_navigator) const;
+
+  // Indexes the population for observe(); accelerations() calls it itself.
+  void prepare(const SheepPopulation& pop);
+
+  // The capped acceleration of every sheep: a = track(v_ref), written to
+  // a_out[0..pop.n). Not thread-safe (scratch buffers): one model per thread.
+  void accelerations(const SheepPopulation& pop, Vec3* a_out);
+
+  const SheepModelParams& params() const { return params_; }
+  const MotionLimits& limits() const { return limits_; }
+
+ private:
+  SheepModelParams params_;
+  MotionLimits limits_;
+  double r_safe_m_;
+  double sensing_radius_m_;
+  bool use_grid_ = false;
+  SpatialGrid grid_;
+  std::vector<int> seen_;
+};
+
+}  // namespace skyherd

@@ -1,0 +1,72 @@
+// skyherd command line: `skyherd run SCENARIO.yaml --out DIR [--seed N] [--set k=v]...`.
+// Exit status: 0 done, 2 bad input, 3 non-finite state, 1 any other error.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "apps/runner.hpp"
+#include "core/errors.hpp"
+#include "scenarios/scenario_io.hpp"
+
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+int do_run(const RunArgs& args) {
+  std::vector<std::string> overrides = args.sets;
+  if (args.seed) overrides.push_back("seed=" + std::to_string(*args.seed));
+  const skyherd::Scenario s = skyherd::load_scenario(args.scenario, overrides);
+  skyherd::RunOptions opt;
+  opt.out_dir = args.out;
+  opt.progress = !args.quiet && isatty(STDERR_FILENO);
+  const skyherd::RunSummary r = skyherd::run_scenario(s, opt);
+  std::cout << "outputs: " << args.out << " (scenario.yaml, trajectory.csv, events.csv, summary.json)\n"
+            << r.summary_json;
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"skyherd: physics-backed 3D simulator of sheepdog-style UAV swarm guidance"};
+  app.require_subcommand(1);
+  RunArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "Simulate a scenario headless and write its run directory");
+  run->add_option("scenario", run_args.scenario, "Scenario YAML file (e.g. scenarios/paper_dispersed.yaml)")
+      ->required();
+  run->add_option("--out", run_args.out,
+                  "Run directory to create: scenario.yaml (resolved), trajectory.csv, events.csv, "
+                  "summary.json. Written to a temporary directory and renamed into place at the end; "
+                  "an existing directory of that name is replaced.")
+      ->required();
+  run->add_option("--seed", run_args.seed, "Override the scenario's seed (same as --set seed=N)");
+  run->add_option("--set", run_args.sets,
+                  "Override a scenario key: --set key.path=value (YAML value, e.g. sheep.count=30 "
+                  "or goal.position=[0,-50,30]); repeatable, checked like the file")
+      ->take_all();
+  run->add_flag("-q,--quiet", run_args.quiet, "No progress line on stderr");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run) return do_run(run_args);
+  } catch (const skyherd::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const skyherd::NonFiniteError& e) {
+    std::cerr << "skyherd: run stopped: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "skyherd: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,140 @@
+#include "apps/runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "apps/event_log.hpp"
+#include "apps/run_dir.hpp"
+#include "apps/safety_stats.hpp"
+#include "apps/simulation.hpp"
+#include "apps/trajectory_writer.hpp"
+#include "scenarios/scenario_io.hpp"
+
+namespace skyherd {
+
+namespace {
+
+const char* navigator_type_name(NavigatorType t) {
+  switch (t) {
+    case NavigatorType::Idle: return "idle";
+    case NavigatorType::Strombom: return "strombom";
+  }
+  return "?";
+}
+
+// Navigator path length and control effort sum |a|^2 dt, for comparisons.
+struct NavigatorEffort {
+  double path_m = 0;
+  double effort_m2ps3 = 0;
+};
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  if (!f) throw std::runtime_error("write error on " + path);
+}
+
+class Progress {
+ public:
+  Progress(bool on, std::int64_t total) : on_(on), total_(total) {}
+  void update(std::int64_t step, double t_s, int in_goal, int n) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200) && step < total_) return;
+    last_ = now;
+    std::fprintf(stderr, "\r  step %lld/%lld  t = %.1f s  in goal %d/%d   ",
+                 static_cast<long long>(step), static_cast<long long>(total_), t_s, in_goal, n);
+  }
+  void done() {
+    if (on_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool on_;
+  std::int64_t total_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  RunDir dir(opt.out_dir);
+  write_text(dir.file("scenario.yaml"), to_yaml(s));
+  TrajectoryWriter traj(dir.file("trajectory.csv"));
+  EventLog events;
+  SafetyStats safety;
+  ContactLog contacts;
+  NavigatorEffort effort;
+  Simulation sim(s);
+  Progress progress(opt.progress, s.max_steps());
+  RunSummary out;
+  std::string last_mode;
+  const int nav = sim.state().navigator_index();
+
+  for (;;) {
+    const WorldState& st = sim.state();
+    const std::vector<Vec3>& a = sim.compute_accelerations();
+    contacts.observe(st.step, sim.contacts());
+    safety.observe(s, st, a);
+    const NavigatorStatus& status = sim.navigator().status();
+    if (status.mode != last_mode) {
+      events.add({st.step, "mode_change", -1, -1, -1, 0, last_mode + "->" + status.mode +
+                                                          (status.mode_detail.empty() ? "" : " " + status.mode_detail)});
+      last_mode = status.mode;
+    }
+    if (st.step % s.record_every == 0) traj.write(st, sim.time_s(), a);
+    out.sheep_in_goal = sim.sheep_in_goal();
+    progress.update(st.step, sim.time_s(), out.sheep_in_goal, st.n_sheep);
+    if (!out.success && out.sheep_in_goal == st.n_sheep) {
+      out.success = true;
+      out.completion_time_s = sim.time_s();
+      events.add({st.step, "goal_reached", -1, -1, -1, out.completion_time_s, "all sheep within goal radius"});
+    }
+    const bool last = st.step >= s.max_steps() || (out.success && s.stop_when_all_in_goal);
+    if (last) {
+      // The final state is recorded even when it falls between record_every samples.
+      if (st.step % s.record_every != 0) traj.write(st, sim.time_s(), a);
+      break;
+    }
+    effort.path_m += st.v_mps[nav].norm() * s.dt_s;
+    effort.effort_m2ps3 += a[nav].squaredNorm() * s.dt_s;
+    sim.advance();
+  }
+  progress.done();
+  out.steps = sim.state().step;
+  contacts.close(out.steps + 1);
+  events.add_contacts(contacts.events());
+  traj.close();
+  events.write_csv(dir.file("events.csv"), s.dt_s);
+
+  int pair_events = 0, ground_events = 0;
+  for (const ContactEvent& c : contacts.events()) (c.b == kGround ? ground_events : pair_events)++;
+  nlohmann::ordered_json j;
+  j["success"] = out.success;
+  j["completion_time_s"] = out.success ? nlohmann::ordered_json(out.completion_time_s) : nullptr;
+  j["steps"] = out.steps;
+  j["final_time_s"] = sim.time_s();
+  j["n_sheep"] = s.sheep.count;
+  j["sheep_in_goal"] = out.sheep_in_goal;
+  j["controller"] = navigator_type_name(s.navigator.type);
+  j["seed"] = s.seed;
+  j["min_sheep_sheep_distance_m"] = safety.min_sheep_sheep_m;
+  j["min_navigator_sheep_distance_m"] = safety.min_navigator_sheep_m;
+  j["min_altitude_m"] = safety.min_altitude_m;
+  j["contact_events"] = pair_events + ground_events;
+  j["sheep_contact_events"] = pair_events;
+  j["ground_contact_events"] = ground_events;
+  j["cap_violations"] = safety.cap_violations;
+  j["navigator_path_length_m"] = effort.path_m;
+  j["navigator_control_effort_m2ps3"] = effort.effort_m2ps3;
+  j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  out.summary_json = j.dump(2) + "\n";
+  write_text(dir.file("summary.json"), out.summary_json);
+  dir.commit();
+  return out;
+}
+
+}  // namespace skyherd

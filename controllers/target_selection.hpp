@@ -1,0 +1,122 @@
+#pragma once
+// Selection of the guidance target by clustering (paper section 4.1;
+// docs/clustering.md gives every definition and choice beside the paper's
+// words). Every clustering cycle the navigator clusters the sheep it observes
+// with DBSCAN and picks
+// - Guidance: one cluster exists, or no other cluster is separated from the
+//   main (largest) cluster by more than the threshold, or every such cluster
+//   lies in the ignore region on the way to the goal: the target is the main
+//   cluster and its goal is the goal;
+// - Collection: otherwise; the target is the farthest such cluster and its
+//   goal is the main cluster's centroid.
+// During a collection the main and target clusters are those holding most of
+// the sheep recorded in them when the collection started (anti-chattering),
+// until the target merges into the main cluster or is lost from view.
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace skyherd {
+
+// Shape of the region around the path from the main cluster to the goal in
+// which another cluster is left alone: guiding the main cluster sweeps it up.
+enum class IgnoreShape { None, Cylinder, Cone };
+
+// A cluster lies in the region when its centroid c, relative to the main
+// centroid m and the goal g, projects onto the segment m -> g at
+// t = (c - m).(g - m) / |g - m|^2 in (0, 1] (ahead of the main cluster, not
+// past the goal) and its distance from the line, lateral_m, is at most
+// - Cylinder: radius_m;
+// - Cone (apex at m, axis towards g): t |g - m| tan(half_angle_deg).
+// Nothing lies in it when g = m.
+struct IgnoreRegion {
+  IgnoreShape shape = IgnoreShape::None;
+  double radius_m = 0;        // Cylinder only, >= 0
+  double half_angle_deg = 0;  // Cone only, in [0, 90)
+};
+
+struct TargetSelectionParams {
+  double eps_m = 0;                   // DBSCAN neighbourhood radius, >= 0
+  int min_pts = 1;                    // DBSCAN core size, the point counted, >= 1
+  double separation_threshold_m = 0;  // collect only clusters farther than this, >= 0
+  IgnoreRegion ignore;
+};
+
+// Throws std::invalid_argument naming the first parameter out of range.
+void validate_target_selection_params(const TargetSelectionParams& prm);
+
+enum class TargetMode { None, Guidance, Collection };  // None: no cluster observed
+const char* target_mode_name(TargetMode m);  // "none", "guidance", "collection"
+
+// How the collection under way at the start of a cycle ended in it.
+enum class CollectionEnd { None, Merged, Lost };
+const char* collection_end_name(CollectionEnd e);  // "none", "merged", "lost"
+
+struct TargetSelection {
+  TargetMode mode = TargetMode::None;
+  std::vector<int> labels;  // DBSCAN label per observed sheep, -1 for noise
+  int main_label = -1;      // -1 when the main cluster is not observed
+  int target_label = -1;    // equals main_label in guidance
+  std::vector<int> main_ids;    // global sheep ids, increasing; empty when unobserved
+  std::vector<int> target_ids;  // global sheep ids, increasing
+  Vec3 main_centroid_m = Vec3::Zero();    // last recorded one when unobserved
+  Vec3 target_centroid_m = Vec3::Zero();
+  Vec3 target_goal_m = Vec3::Zero();      // goal (guidance) or main centroid (collection)
+  bool main_observed = false;
+  int n_clusters = 0;
+  std::vector<int> cluster_sizes;  // by label
+  CollectionEnd ended = CollectionEnd::None;  // a collection ended this cycle, and why
+  bool collection_started = false;            // members recorded this cycle
+};
+
+// The observed clusters of one labelling, by label.
+struct ObservedClusters {
+  std::vector<std::vector<int>> members;  // observed indices, increasing
+  std::vector<Vec3> centroids_m;
+};
+ObservedClusters group_clusters(const std::vector<int>& labels, const std::vector<Vec3>& p_m);
+
+// Distance between the nearest members of two clusters (observed indices).
+double cluster_separation_m(const std::vector<Vec3>& p_m, const std::vector<int>& a,
+                            const std::vector<int>& b);
+
+bool in_ignore_region(const IgnoreRegion& region, const Vec3& main_centroid_m,
+                      const Vec3& goal_m, const Vec3& centroid_m);
+
+// Selection from one observation alone, without memory: what a cycle that is
+// not continuing a collection does. ids are global sheep indices, strictly
+// increasing, parallel to p_m (std::invalid_argument otherwise).
+TargetSelection select_target(const TargetSelectionParams& prm, const std::vector<int>& ids,
+                              const std::vector<Vec3>& p_m, const Vec3& goal_m);
+
+// What the selector remembers between cycles.
+struct CollectionMemory {
+  bool active = false;
+  std::vector<int> main_ids;    // recorded when the collection started, increasing
+  std::vector<int> target_ids;  // recorded when the collection started, increasing
+  Vec3 last_main_centroid_m = Vec3::Zero();  // last observed main centroid
+};
+
+// One clustering cycle with memory (pure): continues the collection in `mem`
+// if it has not ended, else selects afresh; updates `mem`.
+TargetSelection step_target_selection(const TargetSelectionParams& prm, CollectionMemory& mem,
+                                      const std::vector<int>& ids, const std::vector<Vec3>& p_m,
+                                      const Vec3& goal_m);
+
+// The navigator's selector: step_target_selection with its memory.
+class TargetSelector {
+ public:
+  explicit TargetSelector(const TargetSelectionParams& prm);
+  const TargetSelection& update(const std::vector<int>& ids, const std::vector<Vec3>& p_m,
+                                const Vec3& goal_m);
+  const TargetSelection& last() const { return last_; }
+  const CollectionMemory& memory() const { return mem_; }
+  const TargetSelectionParams& params() const { return prm_; }
+
+ private:
+  TargetSelectionParams prm_;
+  CollectionMemory mem_;
+  TargetSelection last_;
+};
+
+}  // namespace skyherd

@@ -1,0 +1,27 @@
+#pragma once
+// The per-step state of a run (the mjData of skyherd): what changes from one
+// step to the next. Agents are indexed 0..N-1 for the sheep and N for the
+// navigator, everywhere (state, engine, trajectory.csv).
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace skyherd {
+
+enum class Role { Sheep, Navigator };
+
+struct WorldState {
+  std::int64_t step = 0;
+  int n_sheep = 0;
+  std::vector<Vec3> p_m;    // positions, size N + 1
+  std::vector<Vec3> v_mps;  // velocities, size N + 1
+
+  int navigator_index() const { return n_sheep; }
+  int n_agents() const { return n_sheep + 1; }
+  Role role(int agent) const { return agent == n_sheep ? Role::Navigator : Role::Sheep; }
+};
+
+inline const char* role_name(Role r) { return r == Role::Sheep ? "sheep" : "navigator"; }
+
+}  // namespace skyherd

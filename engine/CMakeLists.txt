@@ -1,0 +1,7 @@
+# Bullet's double-precision build (adds -DBT_USE_DOUBLE_PRECISION). It stays
+# PRIVATE: no engine header includes Bullet, so nothing else sees the define
+# or the float64 libraries, and nothing can mix them with the float ones.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+add_library(skyherd_engine STATIC physics_world.cpp)
+target_link_libraries(skyherd_engine PUBLIC skyherd_core PRIVATE PkgConfig::BULLET)

@@ -1,0 +1,78 @@
+#pragma once
+// The Bullet world: one sphere body of radius r_indiv per agent and a static
+// ground plane at z = 0. skyherd keeps the state in double precision and
+// integrates the paper's difference equations itself (explicit Euler); Bullet
+// detects contacts at the new positions every step, and, with
+// contact_response = bounce, resolves them physically.
+// No Bullet type appears in this header.
+#include <memory>
+#include <vector>
+
+#include "core/scenario.hpp"
+#include "core/state.hpp"
+
+namespace skyherd {
+
+inline constexpr int kGround = -1;
+
+// One touching pair at the current positions: centre distance below
+// 2 r_indiv (agent b = kGround: the sphere reaches below z = 0).
+struct Contact {
+  int a = 0;  // a < b for agent pairs
+  int b = 0;
+  double depth_m = 0;  // penetration, > 0
+};
+
+struct EngineConfig {
+  double dt_s = 0;
+  double r_indiv_m = 0;
+  int n_sheep = 0;  // agents 0..n-1 are sheep, n the navigator
+  ContactResponse response = ContactResponse::None;
+};
+
+class PhysicsWorld {
+ public:
+  PhysicsWorld(const EngineConfig& cfg, const WorldState& initial);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // One step: p += v dt, v += a dt (a indexed like the agents), step += 1,
+  // then contact detection at the new positions. With bounce, Bullet moves the
+  // bodies and its contact impulses change v before a is added.
+  void step(const std::vector<Vec3>& a_mps2, WorldState* state);
+
+  // Contacts at the positions of the last step (or the initial ones), one per
+  // touching pair, sorted by (a, b) lexicographically. Ground contacts are
+  // {agent, kGround} and kGround = -1, so an agent's ground contact comes
+  // right before its pairs: (0,1) (0,5) (1,kGround) (1,2) (2,kGround) ...
+  const std::vector<Contact>& contacts() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Keeps contact events across steps: an event begins at the first step a pair
+// touches and ends at the first step it no longer does.
+struct ContactEvent {
+  int a = 0, b = 0;
+  std::int64_t begin_step = 0;
+  std::int64_t end_step = -1;  // -1 while still touching
+  double max_depth_m = 0;
+};
+
+class ContactLog {
+ public:
+  // Feeds the contacts of one step (sorted by (a, b), as contacts() gives).
+  void observe(std::int64_t step, const std::vector<Contact>& contacts);
+  // Ends still-open events at the given step (end of run).
+  void close(std::int64_t step);
+  const std::vector<ContactEvent>& events() const { return events_; }
+
+ private:
+  std::vector<ContactEvent> events_;
+  std::vector<int> open_;  // indices into events_, sorted by (a, b)
+};
+
+}  // namespace skyherd

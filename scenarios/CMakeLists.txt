@@ -1,0 +1,12 @@
+# Scenarios: the schema, the strict YAML loader and writer, and the initial
+# placement. yaml-cpp stays private: no public header includes it.
+find_package(yaml-cpp REQUIRED)
+
+add_library(skyherd_scenarios STATIC
+  schema.cpp
+  locations.cpp
+  yaml_loader.cpp
+  yaml_writer.cpp
+  checks.cpp
+  placement.cpp)
+target_link_libraries(skyherd_scenarios PUBLIC skyherd_core PRIVATE yaml-cpp)

@@ -1,0 +1,156 @@
+#include "scenarios/checks.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "scenarios/placement.hpp"
+#include "scenarios/point_index.hpp"
+#include "scenarios/schema.hpp"
+
+namespace skyherd {
+namespace {
+
+using schema::Entry;
+using schema::format_number;
+
+// Simulated steps allowed in one run (keeps max_steps() far from overflow).
+constexpr double kMaxSteps = 1e12;
+
+std::string m(double x) { return format_number(x) + " m"; }
+// A computed length, to 6 significant digits.
+std::string approx_m(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g m", x);
+  return buf;
+}
+std::string sec(double x) { return format_number(x) + " s"; }
+std::string vec(const Vec3& v) { return schema::format_vec3(v); }
+
+void apply_defaults(Scenario* s, const Locations& where) {
+  for (const Entry& e : schema::entries()) {
+    if (where.count(e.path)) continue;
+    if (e.default_value) {
+      e.set(*s, *e.default_value);
+    } else if (!e.default_from.empty()) {
+      e.set(*s, schema::find(e.default_from)->get(*s));
+    } else if (schema::is_active(e, *s)) {
+      const std::string when =
+          e.conditional() ? "needed when " + e.when_key + " is " + e.when_value + "; " : "";
+      fail(locate(where, schema::parent_of(e.path)), e.path,
+           "missing required key (" + when + schema::allowed(e) + ")");
+    }
+  }
+}
+
+void reject_unused_keys(const Scenario& s, const Locations& where) {
+  for (const Entry& e : schema::entries()) {
+    if (schema::is_active(e, s) || !where.count(e.path)) continue;
+    fail(where.at(e.path), e.path,
+         "only used when " + e.when_key + " is " + e.when_value + " (remove it, or set " +
+             e.when_key + ": " + e.when_value + ")");
+  }
+}
+
+// Fails at `primary` if it was given, else at `secondary` if given, else at
+// primary's section; the message names the key it points at.
+void relation(bool ok, const Locations& where, const std::string& primary,
+              const std::string& secondary, const std::string& what) {
+  if (ok) return;
+  const std::string& key = where.count(primary) || !where.count(secondary) ? primary : secondary;
+  fail(locate(where, key), key, what);
+}
+
+void check_relations(const Scenario& s, const Locations& w) {
+  relation(s.duration_s >= s.dt_s, w, "duration", "dt",
+           "duration = " + sec(s.duration_s) + " is shorter than dt = " + sec(s.dt_s) +
+               " (duration >= dt)");
+  relation(s.duration_s / s.dt_s <= kMaxSteps, w, "duration", "dt",
+           "duration / dt = " + format_number(s.duration_s / s.dt_s) +
+               " steps is too many (at most 1e12 steps)");
+  relation(s.r_safe_m > s.r_indiv_m, w, "bodies.r_safe", "bodies.r_indiv",
+           "r_safe = " + m(s.r_safe_m) + " is not larger than r_indiv = " + m(s.r_indiv_m) +
+               " (r_safe > r_indiv)");
+  relation(s.sheep.model.tau_s >= s.dt_s, w, "sheep.model.tau", "dt",
+           "tau = " + sec(s.sheep.model.tau_s) + " is shorter than dt = " + sec(s.dt_s) +
+               " (tau >= dt)");
+  relation(
+      s.navigator.tau_s >= s.dt_s, w, "navigator.tau", "dt",
+      "tau = " + sec(s.navigator.tau_s) + " is shorter than dt = " + sec(s.dt_s) + " (tau >= dt)");
+  const PlacementSpec& p = s.sheep.placement;
+  if (p.type != PlacementType::Explicit)
+    relation(p.min_spacing_m >= 2 * s.r_indiv_m, w, "sheep.placement.min_spacing", "bodies.r_indiv",
+             "min_spacing = " + m(p.min_spacing_m) +
+                 " is less than 2 r_indiv = " + m(2 * s.r_indiv_m) + " (min_spacing >= 2 r_indiv)");
+  if (p.type == PlacementType::Explicit)
+    relation(static_cast<int>(p.positions_m.size()) == s.sheep.count, w,
+             "sheep.placement.positions", "sheep.count",
+             std::to_string(p.positions_m.size()) + " positions for sheep.count = " +
+                 std::to_string(s.sheep.count) + " (exactly sheep.count positions)");
+  if (p.type == PlacementType::RandomClusters) {
+    const RandomClustersSpec& r = p.random;
+    relation((r.region_max_m.array() >= r.region_min_m.array()).all(), w,
+             "sheep.placement.random.region_max", "sheep.placement.random.region_min",
+             "region_max = " + vec(r.region_max_m) + " is below region_min = " +
+                 vec(r.region_min_m) + " in some axis (region_max >= region_min in x, y and z)");
+    relation(r.spread_max_m >= r.spread_min_m, w, "sheep.placement.random.spread_max",
+             "sheep.placement.random.spread_min",
+             "spread_max = " + m(r.spread_max_m) +
+                 " is less than spread_min = " + m(r.spread_min_m) + " (spread_max >= spread_min)");
+  }
+}
+
+// The initial sheep positions; a placement failure gets sheep.placement's location.
+std::vector<Vec3> placed_sheep(const Scenario& s, const Locations& where) {
+  try {
+    return initial_sheep_positions(s);
+  } catch (const InputError& e) {
+    throw InputError(format_loc(locate(where, "sheep.placement")) + ": " + e.what());
+  }
+}
+
+void check_initial_bodies(const Scenario& s, const Locations& where) {
+  const std::vector<Vec3> sheep = placed_sheep(s, where);
+  const bool explicit_ = s.sheep.placement.type == PlacementType::Explicit;
+  const int n = static_cast<int>(sheep.size());
+  const double r = s.r_indiv_m;
+  // Agents 0..n-1 are the sheep, n the navigator start.
+  auto key = [&](int i) {
+    if (i == n) return std::string("navigator.start");
+    return explicit_ ? "sheep.placement.positions[" + std::to_string(i) + "]"
+                     : std::string("sheep.placement");
+  };
+  auto name = [&](int i) {
+    return i == n ? "the navigator start " + vec(s.navigator.start_m)
+                  : "sheep " + std::to_string(i) + " at " + vec(sheep[i]);
+  };
+  PointIndex placed(2 * r);
+  for (int i = 0; i <= n; ++i) {
+    const Vec3& p = i == n ? s.navigator.start_m : sheep[i];
+    if (p.z() < r)
+      fail(locate(where, key(i)), key(i),
+           name(i) + " is below the ground: z < r_indiv = " + m(r) + " (z >= r_indiv)");
+    const int j = placed.first_closer_than(p, 2 * r);
+    if (j >= 0) {
+      const int blamed = i == n ? j : i;  // a sheep entry rather than the navigator
+      fail(locate(where, key(blamed)), key(blamed),
+           name(i) + " is " + approx_m((p - placed.points()[j]).norm()) + " from " + name(j) +
+               ", closer than 2 r_indiv = " + m(2 * r) +
+               " (bodies start at least 2 r_indiv apart)");
+    }
+    placed.add(p);
+  }
+}
+
+}  // namespace
+
+void finish_scenario(Scenario* s, const Locations& where) {
+  apply_defaults(s, where);
+  reject_unused_keys(*s, where);
+  check_relations(*s, where);
+  check_initial_bodies(*s, where);
+}
+
+}  // namespace skyherd

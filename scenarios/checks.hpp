@@ -1,0 +1,21 @@
+#pragma once
+// What runs once every key of the file and the overrides has been read
+// (private to scenarios/): defaults, required keys, keys used only by another
+// placement type, relations between keys, and the initial bodies.
+#include "core/scenario.hpp"
+#include "scenarios/locations.hpp"
+
+namespace skyherd {
+
+// In this order, each throwing InputError at the first problem:
+//  1. keys not given take their default (or the value of their default_from
+//     key); a required key not given is an error at its section;
+//  2. keys given for a placement type that is not the scenario's;
+//  3. relations: duration >= dt, r_safe > r_indiv, tau >= dt, min_spacing >=
+//     2 r_indiv, positions count == sheep.count, region_max >= region_min,
+//     spread_max >= spread_min;
+//  4. initial bodies: every sheep and the navigator start at z >= r_indiv, no
+//     two closer than 2 r_indiv.
+void finish_scenario(Scenario* s, const Locations& where);
+
+}  // namespace skyherd

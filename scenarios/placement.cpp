@@ -1,0 +1,97 @@
+#include "scenarios/placement.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "core/errors.hpp"
+#include "core/rng.hpp"
+#include "scenarios/point_index.hpp"
+#include "scenarios/schema.hpp"
+
+namespace skyherd {
+namespace {
+
+// Draws per sheep (or per cluster centre) before giving up.
+constexpr int kMaxTries = 10000;
+
+std::string num(double x) { return schema::format_number(x); }
+
+[[noreturn]] void fail(const std::string& what) { throw InputError("sheep.placement: " + what); }
+
+// n divided among k clusters, the first n % k taking one more.
+std::vector<int> cluster_counts(int n, int k) {
+  std::vector<int> counts(k, n / k);
+  for (int i = 0; i < n % k; ++i) ++counts[i];
+  return counts;
+}
+
+Vec3 uniform_in_box(Rng& rng, const Vec3& lo, const Vec3& hi) {
+  Vec3 p;
+  for (int a = 0; a < 3; ++a) p[a] = rng.uniform(lo[a], hi[a]);  // x, then y, then z
+  return p;
+}
+
+// Centres first (each by rejection against the earlier ones), then spreads.
+std::vector<ClusterSpec> draw_clusters(const RandomClustersSpec& r, Rng& rng) {
+  std::vector<ClusterSpec> clusters(std::max(r.n_clusters, 0));
+  for (int k = 0; k < static_cast<int>(clusters.size()); ++k) {
+    int tries = 0;
+    for (;;) {
+      if (++tries > kMaxTries)
+        fail("could not draw " + std::to_string(r.n_clusters) + " cluster centres " +
+             num(r.min_center_gap_m) + " m apart in the region after " + std::to_string(kMaxTries) +
+             " tries for centre " + std::to_string(k) +
+             " (enlarge random.region_min/region_max, or lower random.min_center_gap or "
+             "random.n_clusters)");
+      const Vec3 c = uniform_in_box(rng, r.region_min_m, r.region_max_m);
+      bool ok = true;
+      for (int j = 0; j < k && ok; ++j)
+        ok = (clusters[j].center_m - c).norm() >= r.min_center_gap_m;
+      if (!ok) continue;
+      clusters[k].center_m = c;
+      break;
+    }
+  }
+  for (ClusterSpec& c : clusters) c.spread_m = rng.uniform(r.spread_min_m, r.spread_max_m);
+  return clusters;
+}
+
+// Each sheep uniform in its cluster's ball, rejected while closer than
+// min_spacing to any sheep already placed (in any cluster).
+std::vector<Vec3> fill_clusters(const std::vector<ClusterSpec>& clusters, int n, double min_spacing,
+                                Rng& rng) {
+  PointIndex placed(min_spacing);
+  const std::vector<int> counts = cluster_counts(n, static_cast<int>(clusters.size()));
+  for (size_t k = 0; k < clusters.size(); ++k) {
+    const ClusterSpec& c = clusters[k];
+    for (int i = 0; i < counts[k]; ++i) {
+      int tries = 0;
+      Vec3 p;
+      do {
+        if (++tries > kMaxTries)
+          fail("could not place sheep " + std::to_string(placed.points().size()) + " in cluster " +
+               std::to_string(k) + " (spread " + num(c.spread_m) + " m) at least " +
+               num(min_spacing) + " m from the others after " + std::to_string(kMaxTries) +
+               " tries (increase the spread, or lower min_spacing or sheep.count)");
+        p = c.center_m + rng.in_ball(c.spread_m);
+      } while (placed.first_closer_than(p, min_spacing) >= 0);
+      placed.add(p);
+    }
+  }
+  return placed.points();
+}
+
+}  // namespace
+
+std::vector<Vec3> initial_sheep_positions(const Scenario& s) {
+  const PlacementSpec& p = s.sheep.placement;
+  if (p.type == PlacementType::Explicit) return p.positions_m;
+  Rng rng(derive_seed(s.seed, 1));
+  const std::vector<ClusterSpec> clusters =
+      p.type == PlacementType::Clusters ? p.clusters : draw_clusters(p.random, rng);
+  if (clusters.empty()) fail("no clusters to place the sheep in (at least one cluster)");
+  if (!(p.min_spacing_m > 0)) fail("min_spacing is not > 0 (min_spacing >= 2 r_indiv)");
+  return fill_clusters(clusters, s.sheep.count, p.min_spacing_m, rng);
+}
+
+}  // namespace skyherd

@@ -1,0 +1,28 @@
+#pragma once
+// Strict YAML scenarios. Every problem is reported as one InputError whose
+// message is "FILE:LINE:COL: dotted.key.path: what is wrong (what is allowed)".
+// yaml-cpp is used only inside scenarios/.
+#include <string>
+#include <vector>
+
+#include "core/scenario.hpp"
+
+namespace skyherd {
+
+// Loads and validates a scenario file, then applies overrides "key.path=value"
+// (YAML scalars or flow sequences, e.g. "goal.position=[0,-50,30]") with the
+// same checks. Throws InputError.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Same, from text in memory (tests); `name` stands for the file in messages.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& name,
+                        const std::vector<std::string>& overrides = {});
+
+// The resolved scenario as YAML: every key with its value, enough to
+// reproduce the run alone. parse_scenario(to_yaml(s)) gives s back exactly.
+std::string to_yaml(const Scenario& s);
+
+// Every key path the schema knows, in file order (for docs and did-you-mean).
+std::vector<std::string> scenario_key_paths();
+
+}  // namespace skyherd

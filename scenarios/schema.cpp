@@ -1,0 +1,486 @@
+#include "scenarios/schema.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <type_traits>
+
+namespace skyherd::schema {
+namespace {
+
+// Value <-> field conversions used by the FIELD accessors below.
+Value to_value(double x) { return x; }
+Value to_value(int x) { return static_cast<std::int64_t>(x); }
+Value to_value(std::uint64_t x) { return x; }
+Value to_value(bool x) { return x; }
+Value to_value(const Vec3& x) { return x; }
+Value to_value(const std::vector<Vec3>& x) { return x; }
+Value to_value(const std::vector<ClusterSpec>& x) { return x; }
+template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+Value to_value(E x) {
+  return EnumValue{static_cast<int>(x)};
+}
+
+void from_value(const Value& v, double* x) { *x = std::get<double>(v); }
+void from_value(const Value& v, int* x) { *x = static_cast<int>(std::get<std::int64_t>(v)); }
+void from_value(const Value& v, std::uint64_t* x) { *x = std::get<std::uint64_t>(v); }
+void from_value(const Value& v, bool* x) { *x = std::get<bool>(v); }
+void from_value(const Value& v, Vec3* x) { *x = std::get<Vec3>(v); }
+void from_value(const Value& v, std::vector<Vec3>* x) { *x = std::get<std::vector<Vec3>>(v); }
+void from_value(const Value& v, std::vector<ClusterSpec>* x) {
+  *x = std::get<std::vector<ClusterSpec>>(v);
+}
+template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+void from_value(const Value& v, E* x) {
+  *x = static_cast<E>(std::get<EnumValue>(v).value);
+}
+
+// Getter and setter of one Scenario member, as the last two row arguments.
+#define FIELD(member)                                   \
+  [](const Scenario& s) { return to_value(s.member); }, \
+      [](Scenario& s, const Value& v) { from_value(v, &s.member); }
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Range kAny{};
+const Range kPositive{0, true};
+const Range kNonNegative{0, false};
+constexpr std::int64_t kMaxCount = 1000000;
+const std::optional<double> kRequired;  // no default
+
+// Row builders, one per kind.
+Entry row(std::string path, Kind kind, std::string unit, std::string doc, Getter g, Setter s) {
+  Entry e;
+  e.path = std::move(path);
+  e.kind = kind;
+  e.unit = std::move(unit);
+  e.doc = std::move(doc);
+  e.get = g;
+  e.set = s;
+  return e;
+}
+
+Entry real(std::string path, Range r, std::optional<double> def, std::string unit, std::string doc,
+           Getter g, Setter s) {
+  Entry e = row(std::move(path), Kind::Double, std::move(unit), std::move(doc), g, s);
+  e.range = r;
+  if (def) e.default_value = *def;
+  return e;
+}
+
+Entry integer(std::string path, std::int64_t lo, std::int64_t hi, std::optional<std::int64_t> def,
+              std::string doc, Getter g, Setter s) {
+  Entry e = row(std::move(path), Kind::Int, "", std::move(doc), g, s);
+  e.range = Range{static_cast<double>(lo), false, static_cast<double>(hi), false};
+  if (def) e.default_value = *def;
+  return e;
+}
+
+Entry uinteger(std::string path, std::string doc, Getter g, Setter s) {
+  Entry e = row(std::move(path), Kind::Uint, "", std::move(doc), g, s);
+  e.range = Range{0, false, 18446744073709551615.0, false};
+  return e;
+}
+
+Entry flag(std::string path, bool def, std::string doc, Getter g, Setter s) {
+  Entry e = row(std::move(path), Kind::Bool, "", std::move(doc), g, s);
+  e.default_value = def;
+  return e;
+}
+
+Entry choice(std::string path, std::vector<Choice> choices, const char* def, std::string doc,
+             Getter g, Setter s) {
+  Entry e = row(std::move(path), Kind::Enum, "", std::move(doc), g, s);
+  e.choices = std::move(choices);
+  if (def) e.default_value = EnumValue{*choice_value(e, def)};
+  return e;
+}
+
+Entry vec3(std::string path, std::string unit, std::string doc, Getter g, Setter s) {
+  return row(std::move(path), Kind::Vec3, std::move(unit), std::move(doc), g, s);
+}
+
+Entry only_when(Entry e, std::string key, std::string value) {
+  e.when_key = std::move(key);
+  e.when_value = std::move(value);
+  return e;
+}
+
+Entry defaults_to(Entry e, std::string key) {
+  e.default_from = std::move(key);
+  return e;
+}
+
+// Names of the enums. Adding a navigator type: add it to NavigatorType, here,
+// and its parameter rows below.
+const std::vector<Choice> kContactResponses = {
+    {"none", static_cast<int>(ContactResponse::None)},
+    {"bounce", static_cast<int>(ContactResponse::Bounce)}};
+const std::vector<Choice> kPlacementTypes = {
+    {"explicit", static_cast<int>(PlacementType::Explicit)},
+    {"clusters", static_cast<int>(PlacementType::Clusters)},
+    {"random_clusters", static_cast<int>(PlacementType::RandomClusters)}};
+const std::vector<Choice> kNavigatorTypes = {
+    {"idle", static_cast<int>(NavigatorType::Idle)},
+    {"strombom", static_cast<int>(NavigatorType::Strombom)}};
+
+std::vector<Entry> run_rows() {
+  return {
+      uinteger("seed", "seed of every random stream of the run", FIELD(seed)),
+      real("dt", kPositive, kRequired, "s", "integration time step", FIELD(dt_s)),
+      real("duration", kPositive, kRequired, "s", "simulated time limit, >= dt", FIELD(duration_s)),
+      vec3("goal.position", "m", "centre of the goal region", FIELD(goal_m)),
+      real("goal.radius", kPositive, kRequired, "m", "goal radius epsilon", FIELD(goal_radius_m)),
+      flag("goal.stop_when_all_in", true, "stop the run once every sheep is within the radius",
+           FIELD(stop_when_all_in_goal)),
+      real("bodies.r_indiv", kPositive, 0.25, "m", "body radius of every drone", FIELD(r_indiv_m)),
+      real("bodies.r_safe", kPositive, 0.75, "m", "inflated safety radius, > r_indiv",
+           FIELD(r_safe_m)),
+      real("bodies.altitude_floor", kNonNegative, 1.0, "m", "hard altitude floor",
+           FIELD(altitude_floor_m)),
+      choice("bodies.contact_response", kContactResponses, "none",
+             "what a contact does: none (detect only) or bounce (physical)",
+             FIELD(contact_response)),
+  };
+}
+
+std::vector<Entry> sheep_rows() {
+  return {
+      integer("sheep.count", 1, kMaxCount, std::nullopt, "number of sheep N", FIELD(sheep.count)),
+      real("sheep.sensing_radius", kPositive, 15.0, "m", "sheep sensing radius R_s",
+           FIELD(sheep.sensing_radius_m)),
+      real("sheep.limits.v_max_hor", kPositive, 3.0, "m/s", "horizontal speed cap",
+           FIELD(sheep.limits.v_max_hor_mps)),
+      real("sheep.limits.v_max_up", kPositive, 2.0, "m/s", "climb speed cap",
+           FIELD(sheep.limits.v_max_up_mps)),
+      real("sheep.limits.v_max_down", kPositive, 1.5, "m/s", "descent speed cap",
+           FIELD(sheep.limits.v_max_down_mps)),
+      real("sheep.limits.a_max_hor", kPositive, 2.0, "m/s^2", "horizontal acceleration cap",
+           FIELD(sheep.limits.a_max_hor_mps2)),
+      real("sheep.limits.a_max_up", kPositive, 1.5, "m/s^2", "upward acceleration cap",
+           FIELD(sheep.limits.a_max_up_mps2)),
+      real("sheep.limits.a_max_down", kPositive, 1.5, "m/s^2", "downward acceleration cap",
+           FIELD(sheep.limits.a_max_down_mps2)),
+      real("sheep.model.w_coh", kNonNegative, 0.1, "1/s", "cohesion weight",
+           FIELD(sheep.model.w_coh)),
+      real("sheep.model.w_sep", kNonNegative, 0.7, "m^3/s", "separation weight",
+           FIELD(sheep.model.w_sep)),
+      real("sheep.model.w_ali", kNonNegative, 0.9, "", "alignment weight",
+           FIELD(sheep.model.w_ali)),
+      real("sheep.model.w_esc", kNonNegative, 8.0, "m^3/s", "evasion weight",
+           FIELD(sheep.model.w_esc)),
+      real("sheep.model.w_v", kNonNegative, 0.05, "",
+           "virtual resting neighbours in the alignment mean", FIELD(sheep.model.w_v)),
+      real("sheep.model.delta", kPositive, 0.5, "m", "smoothing of the inflated distance",
+           FIELD(sheep.model.delta_m)),
+      defaults_to(
+          real("sheep.model.tau", kPositive, kRequired, "s",
+               "velocity-tracking time constant, >= dt (default: dt)", FIELD(sheep.model.tau_s)),
+          "dt"),
+  };
+}
+
+std::vector<Entry> placement_rows() {
+  const std::string random = "random_clusters";
+  Entry positions =
+      row("sheep.placement.positions", Kind::Vec3List, "m",
+          "initial positions, exactly sheep.count of them", FIELD(sheep.placement.positions_m));
+  Entry clusters = row("sheep.placement.clusters", Kind::ClusterList, "m",
+                       "sheep in balls {center, spread}; the first clusters take the remainder",
+                       FIELD(sheep.placement.clusters));
+  return {
+      choice("sheep.placement.type", kPlacementTypes, nullptr, "how the sheep start",
+             FIELD(sheep.placement.type)),
+      real("sheep.placement.min_spacing", kPositive, 2.0, "m",
+           "seeded layouts keep sheep centres this far apart, >= 2 r_indiv",
+           FIELD(sheep.placement.min_spacing_m)),
+      only_when(positions, "sheep.placement.type", "explicit"),
+      only_when(clusters, "sheep.placement.type", "clusters"),
+      only_when(integer("sheep.placement.random.n_clusters", 1, kMaxCount, std::nullopt,
+                        "number of clusters", FIELD(sheep.placement.random.n_clusters)),
+                "sheep.placement.type", random),
+      only_when(vec3("sheep.placement.random.region_min", "m",
+                     "lower corner of the box the centres are drawn from",
+                     FIELD(sheep.placement.random.region_min_m)),
+                "sheep.placement.type", random),
+      only_when(
+          vec3("sheep.placement.random.region_max", "m", "upper corner of that box, >= region_min",
+               FIELD(sheep.placement.random.region_max_m)),
+          "sheep.placement.type", random),
+      only_when(real("sheep.placement.random.spread_min", kNonNegative, kRequired, "m",
+                     "smallest cluster spread", FIELD(sheep.placement.random.spread_min_m)),
+                "sheep.placement.type", random),
+      only_when(
+          real("sheep.placement.random.spread_max", kNonNegative, kRequired, "m",
+               "largest cluster spread, >= spread_min", FIELD(sheep.placement.random.spread_max_m)),
+          "sheep.placement.type", random),
+      only_when(real("sheep.placement.random.min_center_gap", kNonNegative, kRequired, "m",
+                     "cluster centres at least this far apart",
+                     FIELD(sheep.placement.random.min_center_gap_m)),
+                "sheep.placement.type", random),
+  };
+}
+
+std::vector<Entry> navigator_rows() {
+  return {
+      choice("navigator.type", kNavigatorTypes, nullptr, "the navigator's controller",
+             FIELD(navigator.type)),
+      vec3("navigator.start", "m", "initial position", FIELD(navigator.start_m)),
+      real("navigator.sensing_radius", kPositive, 30.0, "m", "navigator sensing radius R_d",
+           FIELD(navigator.sensing_radius_m)),
+      defaults_to(
+          real("navigator.tau", kPositive, kRequired, "s",
+               "velocity-tracking time constant, >= dt (default: dt)", FIELD(navigator.tau_s)),
+          "dt"),
+      real("navigator.limits.v_max_hor", kPositive, 6.0, "m/s", "horizontal speed cap",
+           FIELD(navigator.limits.v_max_hor_mps)),
+      real("navigator.limits.v_max_up", kPositive, 3.0, "m/s", "climb speed cap",
+           FIELD(navigator.limits.v_max_up_mps)),
+      real("navigator.limits.v_max_down", kPositive, 2.0, "m/s", "descent speed cap",
+           FIELD(navigator.limits.v_max_down_mps)),
+      real("navigator.limits.a_max_hor", kPositive, 3.0, "m/s^2", "horizontal acceleration cap",
+           FIELD(navigator.limits.a_max_hor_mps2)),
+      real("navigator.limits.a_max_up", kPositive, 2.0, "m/s^2", "upward acceleration cap",
+           FIELD(navigator.limits.a_max_up_mps2)),
+      real("navigator.limits.a_max_down", kPositive, 2.0, "m/s^2", "downward acceleration cap",
+           FIELD(navigator.limits.a_max_down_mps2)),
+  };
+}
+
+// Parameters of each navigator type, read whatever navigator.type is (so a
+// --set navigator.type=... can switch between configured controllers).
+std::vector<Entry> strombom_rows() {
+  return {
+      real("navigator.strombom.r_a", kPositive, 2.0, "m", "agent interaction distance r_a",
+           FIELD(navigator.strombom.r_a_m)),
+      real("navigator.strombom.drive_factor", kPositive, 1.0, "",
+           "drive point r_a * drive_factor * sqrt(N) behind the centre of mass",
+           FIELD(navigator.strombom.drive_factor)),
+      real("navigator.strombom.collect_exponent", kPositive, 0.6667, "",
+           "collect when the farthest sheep is beyond r_a * N^collect_exponent",
+           FIELD(navigator.strombom.collect_exponent)),
+      real("navigator.strombom.collect_offset_factor", kPositive, 1.0, "",
+           "collect point r_a * collect_offset_factor behind the straggler",
+           FIELD(navigator.strombom.collect_offset_factor)),
+      real("navigator.strombom.hold_factor", kPositive, 3.0, "",
+           "hold still within hold_factor * r_a of a sheep", FIELD(navigator.strombom.hold_factor)),
+      real("navigator.strombom.tracking_gain", kPositive, 1.0, "1/s",
+           "v_ref = tracking_gain * (target - p), capped",
+           FIELD(navigator.strombom.tracking_gain_per_s)),
+  };
+}
+
+std::vector<Entry> output_rows() {
+  return {
+      integer("output.record_every", 1, INT_MAX, 1, "write every k-th step to trajectory.csv",
+              FIELD(record_every)),
+  };
+}
+
+#undef FIELD
+
+std::vector<Entry> build_table() {
+  std::vector<Entry> all;
+  for (auto part : {run_rows(), sheep_rows(), placement_rows(), navigator_rows(), strombom_rows(),
+                    output_rows()})
+    all.insert(all.end(), part.begin(), part.end());
+  return all;
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+// Optimal string alignment distance (adjacent transpositions count one).
+int edit_distance(const std::string& a, const std::string& b) {
+  const size_t n = a.size(), m = b.size();
+  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
+  for (size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
+  for (size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  for (size_t i = 1; i <= n; ++i)
+    for (size_t j = 1; j <= m; ++j) {
+      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+// "> 0", ">= 1", "from 1 to 1000000"; integer bounds printed as integers.
+std::string bound_text(const Range& r, bool integer) {
+  auto text = [&](double x) {
+    return integer ? std::to_string(static_cast<std::int64_t>(x)) : format_number(x);
+  };
+  const bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);
+  if (has_lo && has_hi) return "from " + text(r.lo) + " to " + text(r.hi);
+  if (has_lo) return (r.lo_open ? "> " : ">= ") + text(r.lo);
+  if (has_hi) return (r.hi_open ? "< " : "<= ") + text(r.hi);
+  return "";
+}
+
+std::string with_unit(std::string text, const std::string& unit) {
+  return unit.empty() ? text : text + ", in " + unit;
+}
+
+}  // namespace
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = build_table();
+  return table;
+}
+
+const Entry* find(const std::string& path) {
+  for (const Entry& e : entries())
+    if (e.path == path) return &e;
+  return nullptr;
+}
+
+bool is_section(const std::string& path) {
+  if (path.empty()) return true;
+  for (const Entry& e : entries())
+    if (starts_with(e.path, path + ".")) return true;
+  return false;
+}
+
+std::vector<std::string> child_names(const std::string& section) {
+  const std::string prefix = section.empty() ? "" : section + ".";
+  std::vector<std::string> names;
+  for (const Entry& e : entries()) {
+    if (!starts_with(e.path, prefix)) continue;
+    const std::string rest = e.path.substr(prefix.size());
+    const std::string name = rest.substr(0, rest.find('.'));
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<std::string> all_paths() {
+  std::vector<std::string> paths;
+  for (const Entry& e : entries()) {
+    for (std::string p = parent_of(e.path); !p.empty(); p = parent_of(p))
+      if (std::find(paths.begin(), paths.end(), p) == paths.end()) paths.push_back(p);
+    paths.push_back(e.path);
+  }
+  return paths;
+}
+
+std::string join(const std::string& section, const std::string& key) {
+  return section.empty() ? key : section + "." + key;
+}
+
+std::string parent_of(const std::string& path) {
+  const size_t dot = path.rfind('.');
+  return dot == std::string::npos ? "" : path.substr(0, dot);
+}
+
+bool is_active(const Entry& e, const Scenario& s) {
+  if (!e.conditional()) return true;
+  const Entry* selector = find(e.when_key);
+  return choice_name(*selector, std::get<EnumValue>(selector->get(s)).value) == e.when_value;
+}
+
+std::string choice_name(const Entry& e, int value) {
+  for (const Choice& c : e.choices)
+    if (c.value == value) return c.name;
+  return "";
+}
+
+std::optional<int> choice_value(const Entry& e, const std::string& name) {
+  for (const Choice& c : e.choices)
+    if (name == c.name) return c.value;
+  return std::nullopt;
+}
+
+std::string allowed(const Entry& e) {
+  switch (e.kind) {
+    case Kind::Uint:
+      return "an integer from 0 to 18446744073709551615";
+    case Kind::Int:
+      return "an integer " + bound_text(e.range, true);
+    case Kind::Double: {
+      const std::string bound = bound_text(e.range, false);
+      return with_unit(bound.empty() ? "a finite number" : "a finite number " + bound, e.unit);
+    }
+    case Kind::Bool:
+      return "true or false";
+    case Kind::Enum: {
+      std::string names;
+      for (const Choice& c : e.choices) names += (names.empty() ? "" : ", ") + std::string(c.name);
+      return "one of: " + names;
+    }
+    case Kind::Vec3:
+      return with_unit("3 finite numbers [x, y, z]", e.unit);
+    case Kind::Vec3List:
+      return with_unit("a list of [x, y, z] positions", e.unit);
+    case Kind::ClusterList:
+      return with_unit("a non-empty list of {center: [x, y, z], spread: >= 0}", e.unit);
+  }
+  return "";
+}
+
+bool in_range(const Entry& e, double x) {
+  const Range& r = e.range;
+  const bool lo_ok = r.lo_open ? x > r.lo : x >= r.lo;
+  const bool hi_ok = r.hi_open ? x < r.hi : x <= r.hi;
+  return lo_ok && hi_ok;
+}
+
+std::string format_number(double x) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+std::string format_vec3(const Vec3& v) {
+  return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) +
+         "]";
+}
+
+std::string format_cluster(const ClusterSpec& c) {
+  return "{center: " + format_vec3(c.center_m) + ", spread: " + format_number(c.spread_m) + "}";
+}
+
+std::string format_value(const Entry& e, const Value& v) {
+  switch (e.kind) {
+    case Kind::Uint:
+      return std::to_string(std::get<std::uint64_t>(v));
+    case Kind::Int:
+      return std::to_string(std::get<std::int64_t>(v));
+    case Kind::Double:
+      return format_number(std::get<double>(v));
+    case Kind::Bool:
+      return std::get<bool>(v) ? "true" : "false";
+    case Kind::Enum:
+      return choice_name(e, std::get<EnumValue>(v).value);
+    case Kind::Vec3:
+      return format_vec3(std::get<Vec3>(v));
+    case Kind::Vec3List: {
+      std::string out;
+      for (const Vec3& p : std::get<std::vector<Vec3>>(v))
+        out += (out.empty() ? "" : ", ") + format_vec3(p);
+      return "[" + out + "]";
+    }
+    case Kind::ClusterList: {
+      std::string out;
+      for (const ClusterSpec& c : std::get<std::vector<ClusterSpec>>(v))
+        out += (out.empty() ? "" : ", ") + format_cluster(c);
+      return "[" + out + "]";
+    }
+  }
+  return "";
+}
+
+std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  int best_d = INT_MAX;
+  for (const std::string& c : candidates) {
+    const int d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  const int len = static_cast<int>(word.size());
+  const int limit = len <= 3 ? 1 : std::max(2, len / 3);
+  return best_d <= limit ? best : "";
+}
+
+}  // namespace skyherd::schema

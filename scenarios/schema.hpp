@@ -1,0 +1,109 @@
+#pragma once
+// The scenario schema (private to scenarios/): one row per YAML key, with its
+// type, allowed range, default, unit, one-line doc and accessors into the
+// Scenario. The same table drives loading, validation, did-you-mean, --set
+// overrides, to_yaml, scenario_key_paths() and docs/scenario_format.md.
+// No YAML here: values travel as schema::Value.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/scenario.hpp"
+
+namespace skyherd::schema {
+
+enum class Kind { Uint, Int, Double, Bool, Enum, Vec3, Vec3List, ClusterList };
+
+// An enum field's value as its integer (static_cast of the C++ enum).
+struct EnumValue {
+  int value = 0;
+};
+
+// One key's value, by Kind in order: Uint, Int, Double, Bool, Enum, Vec3,
+// Vec3List, ClusterList.
+using Value = std::variant<std::uint64_t, std::int64_t, double, bool, EnumValue, Vec3,
+                           std::vector<Vec3>, std::vector<ClusterSpec>>;
+
+// One allowed name of an enum key and the enum's value.
+struct Choice {
+  const char* name;
+  int value;
+};
+
+// Allowed interval of a number; open ends exclude the bound.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  double hi = std::numeric_limits<double>::infinity();
+  bool hi_open = false;
+};
+
+using Getter = Value (*)(const Scenario&);
+using Setter = void (*)(Scenario&, const Value&);
+
+struct Entry {
+  std::string path;  // dotted key path, e.g. "sheep.limits.v_max_hor"
+  Kind kind = Kind::Double;
+  Range range;                         // Uint, Int, Double
+  std::vector<Choice> choices;         // Enum
+  std::optional<Value> default_value;  // none and no default_from: required
+  std::string default_from;            // the default is this key's value
+  std::string when_key;                // if set: the key is used (and then
+  std::string when_value;              //   required) only when when_key == when_value
+  std::string unit;                    // "m", "m/s", "" for none
+  std::string doc;                     // one line
+  Getter get = nullptr;
+  Setter set = nullptr;
+
+  bool required() const { return !default_value && default_from.empty(); }
+  bool conditional() const { return !when_key.empty(); }
+};
+
+// All rows, in file order.
+const std::vector<Entry>& entries();
+
+// The row of a leaf key, or nullptr.
+const Entry* find(const std::string& path);
+
+// True when path names a map of keys ("" is the root, "sheep.limits", ...).
+bool is_section(const std::string& path);
+
+// Names of the keys directly inside a section, in file order.
+std::vector<std::string> child_names(const std::string& section);
+
+// Leaf and section paths, in file order (targets of --set).
+std::vector<std::string> all_paths();
+
+// "a.b" + "c" -> "a.b.c"; "" + "c" -> "c".
+std::string join(const std::string& section, const std::string& key);
+// "a.b.c" -> "a.b"; "a" -> "".
+std::string parent_of(const std::string& path);
+
+// Whether a conditional key is in use for this scenario (always true for the
+// others).
+bool is_active(const Entry& e, const Scenario& s);
+
+// Name of an enum value, "" if unknown; the value of a name, nullopt if none.
+std::string choice_name(const Entry& e, int value);
+std::optional<int> choice_value(const Entry& e, const std::string& name);
+
+// Human text of what the key accepts, with its unit: "a finite number > 0, in s".
+std::string allowed(const Entry& e);
+// True when a number lies in the row's range.
+bool in_range(const Entry& e, double x);
+
+// Shortest text that reads back to exactly x (std::to_chars).
+std::string format_number(double x);
+// "[x, y, z]" and "{center: [x, y, z], spread: s}".
+std::string format_vec3(const Vec3& v);
+std::string format_cluster(const ClusterSpec& c);
+// A scalar or flow-style YAML rendering of a value ("[1, 2, 3]", "true", ...).
+std::string format_value(const Entry& e, const Value& v);
+
+// The candidate closest to word by edit distance, if close enough; "" if none.
+std::string closest(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace skyherd::schema

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Quick start 2: installs what is missing, builds, and runs the whole test
+# suite, then the same suite under AddressSanitizer + UBSan (build-asan/).
+# Set SKYHERD_SKIP_SANITIZE=1 to run only the optimised configuration.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+scripts/build.sh build
+(cd build && ctest --output-on-failure -j "$(nproc)")
+if [ "${SKYHERD_SKIP_SANITIZE:-0}" != 1 ]; then
+  scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYHERD_SANITIZE=ON -DSKYHERD_BUILD_BENCH=OFF
+  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+     ctest --output-on-failure -j "$(nproc)")
+fi
