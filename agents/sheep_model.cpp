@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "agents/caps.hpp"
 
@@ -17,33 +18,43 @@ double smoothed_inflated_distance(double d_m, double r_safe_m, double delta_m) {
   return std::sqrt(h * h + delta_m * delta_m);
 }
 
+// Evasion of sheep i from the navigator it sees (zero when unseen).
+static Vec3 evasion(const SheepModelParams& m, double r_safe_m, const SheepPopulation& pop, int i,
+                    bool sees_navigator) {
+  if (!sees_navigator || !pop.navigator_p_m) return Vec3::Zero();
+  const Vec3 r = pop.p_m[i] - *pop.navigator_p_m;  // away from the navigator
+  const double d = r.norm();
+  return d > 0 ? repulsion(r, d, r_safe_m, m.delta_m) : Vec3::Zero();
+}
+
+// The terms from the sums over the seen sheep: cohesion towards their mean,
+// alignment over them, the sheep itself and w_v resting virtual neighbours.
+static SheepTerms terms_from_sums(const SheepModelParams& m, const Vec3& pi, const Vec3& vi,
+                                  const Vec3& sum_p, const Vec3& sum_v, const Vec3& sep,
+                                  int count) {
+  SheepTerms t;
+  const double n = static_cast<double>(count);
+  if (count > 0) t.coh = sum_p / n - pi;  // else p_bar = p_i: zero
+  t.sep = sep;
+  t.ali = (vi + sum_v) / (n + 1.0 + m.w_v);
+  return t;
+}
+
 SheepTerms sheep_terms(const SheepModelParams& m, double r_safe_m, const SheepPopulation& pop,
                        int i, const std::vector<int>& seen_sheep, bool sees_navigator) {
-  SheepTerms t;
   const Vec3& pi = pop.p_m[i];
-  Vec3 sum_p = Vec3::Zero();
-  Vec3 sum_v = pop.v_mps[i];  // the alignment mean includes the sheep itself
+  Vec3 sum_p = Vec3::Zero(), sum_v = Vec3::Zero(), sep = Vec3::Zero();
   for (int j : seen_sheep) {
     const Vec3 r = pi - pop.p_m[j];
     const double d = r.norm();
     sum_p += pop.p_m[j];
     sum_v += pop.v_mps[j];
-    if (d > 0) {  // coincident centres have no direction to separate along
-      const double dbar = smoothed_inflated_distance(d, r_safe_m, m.delta_m);
-      t.sep += (r / d) / (dbar * dbar);
-    }
+    // Coincident centres have no direction to separate along.
+    if (d > 0) sep += repulsion(r, d, r_safe_m, m.delta_m);
   }
-  const double n = static_cast<double>(seen_sheep.size());
-  if (!seen_sheep.empty()) t.coh = sum_p / n - pi;  // else p_bar = p_i: zero
-  t.ali = sum_v / (n + 1.0 + m.w_v);
-  if (sees_navigator && pop.navigator_p_m) {
-    const Vec3 r = pi - *pop.navigator_p_m;  // away from the navigator
-    const double d = r.norm();
-    if (d > 0) {
-      const double dbar = smoothed_inflated_distance(d, r_safe_m, m.delta_m);
-      t.esc = (r / d) / (dbar * dbar);
-    }
-  }
+  SheepTerms t = terms_from_sums(m, pi, pop.v_mps[i], sum_p, sum_v, sep,
+                                 static_cast<int>(seen_sheep.size()));
+  t.esc = evasion(m, r_safe_m, pop, i, sees_navigator);
   return t;
 }
 
@@ -77,14 +88,71 @@ void SheepModel::observe(const SheepPopulation& pop, int i, std::vector<int>* se
       pop.navigator_p_m != nullptr && (*pop.navigator_p_m - pi).squaredNorm() <= r2;
 }
 
-void SheepModel::accelerations(const SheepPopulation& pop, Vec3* a_out) {
+Vec3 SheepModel::finish(const SheepPopulation& pop, int i, const SheepTerms& t) const {
+  return track_velocity(limits_, reference_velocity(params_, t), pop.v_mps[i], params_.tau_s);
+}
+
+void SheepModel::accelerations(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m) {
   prepare(pop);
-  for (int i = 0; i < pop.n; ++i) {
+  if (use_grid_)
+    accelerations_grid(pop, a_out, min_pair_m);
+  else
+    accelerations_direct(pop, a_out, min_pair_m);
+}
+
+void SheepModel::accelerations_grid(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m) {
+  double min_d2 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < pop.active(); ++i) {
     bool sees_navigator = false;
     observe(pop, i, &seen_, &sees_navigator);
-    const SheepTerms t = sheep_terms(params_, r_safe_m_, pop, i, seen_, sees_navigator);
-    a_out[i] = track_velocity(limits_, reference_velocity(params_, t), pop.v_mps[i], params_.tau_s);
+    if (min_pair_m)
+      for (int j : seen_) min_d2 = std::min(min_d2, (pop.p_m[j] - pop.p_m[i]).squaredNorm());
+    a_out[i] = finish(pop, i, sheep_terms(params_, r_safe_m_, pop, i, seen_, sees_navigator));
   }
+  if (min_pair_m) *min_pair_m = std::sqrt(min_d2);
+}
+
+// Small populations: each pair once, its repulsion added to one sheep and
+// subtracted from the other (the navigator's rollouts spend their time here).
+void SheepModel::accelerations_direct(const SheepPopulation& pop, Vec3* a_out,
+                                      double* min_pair_m) {
+  const int n = pop.n, na = pop.active();
+  const double r2 = sensing_radius_m_ * sensing_radius_m_;
+  sum_p_.assign(na, Vec3::Zero());
+  sum_v_.assign(na, Vec3::Zero());
+  sep_.assign(na, Vec3::Zero());
+  count_.assign(na, 0);
+  double min_d2 = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < na; ++i) {
+    const Vec3 pi = pop.p_m[i];
+    for (int j = i + 1; j < n; ++j) {
+      const Vec3 r = pi - pop.p_m[j];
+      const double d2 = r.squaredNorm();
+      if (d2 > r2) continue;
+      min_d2 = std::min(min_d2, d2);
+      const double d = std::sqrt(d2);
+      const Vec3 rep = d > 0 ? repulsion(r, d, r_safe_m_, params_.delta_m) : Vec3::Zero();
+      sum_p_[i] += pop.p_m[j];
+      sum_v_[i] += pop.v_mps[j];
+      sep_[i] += rep;
+      ++count_[i];
+      if (j < na) {  // a coasting sheep gets no acceleration
+        sum_p_[j] += pi;
+        sum_v_[j] += pop.v_mps[i];
+        sep_[j] -= rep;
+        ++count_[j];
+      }
+    }
+  }
+  for (int i = 0; i < na; ++i) {
+    const bool sees_navigator =
+        pop.navigator_p_m != nullptr && (*pop.navigator_p_m - pop.p_m[i]).squaredNorm() <= r2;
+    SheepTerms t = terms_from_sums(params_, pop.p_m[i], pop.v_mps[i], sum_p_[i], sum_v_[i],
+                                   sep_[i], count_[i]);
+    t.esc = evasion(params_, r_safe_m_, pop, i, sees_navigator);
+    a_out[i] = finish(pop, i, t);
+  }
+  if (min_pair_m) *min_pair_m = std::sqrt(min_d2);
 }
 
 }  // namespace skyherd

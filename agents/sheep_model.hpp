@@ -12,12 +12,17 @@
 namespace skyherd {
 
 // The agents one sheep-model evaluation sees: sheep 0..n-1 and, when
-// navigator_p_m is not null, the navigator.
+// navigator_p_m is not null, the navigator. Accelerations are computed for
+// the first n_active sheep (n_active < 0: all); the others are only seen (the
+// navigator's internal model lets far sheep coast).
 struct SheepPopulation {
   const Vec3* p_m = nullptr;
   const Vec3* v_mps = nullptr;
   int n = 0;
   const Vec3* navigator_p_m = nullptr;
+  int n_active = -1;
+
+  int active() const { return n_active < 0 ? n : n_active; }
 };
 
 // The four interaction terms of eq. (vsref), unweighted.
@@ -31,6 +36,15 @@ struct SheepTerms {
 // Smoothed inflated distance of eqs. (infl_dist), (infl_smooth):
 // sqrt(max(d - 2 r_safe, 0)^2 + delta^2).
 double smoothed_inflated_distance(double d_m, double r_safe_m, double delta_m);
+
+// One repulsion of eqs. (v_sep) and (v_esc): the unit vector r/d over
+// dbar(d)^2, for r = p_self - p_other at centre distance d > 0. Shared by
+// separation and evasion, and by every loop that sums them.
+inline Vec3 repulsion(const Vec3& r, double d_m, double r_safe_m, double delta_m) {
+  const double h = d_m - 2.0 * r_safe_m;
+  const double hp = h > 0 ? h : 0.0;
+  return r / (d_m * (hp * hp + delta_m * delta_m));
+}
 
 // Terms of sheep i from its observation: the indices of the sheep it sees
 // (excluding itself) and whether it sees the navigator.
@@ -53,9 +67,12 @@ class SheepModel {
   // Indexes the population for observe(); accelerations() calls it itself.
   void prepare(const SheepPopulation& pop);
 
-  // The capped acceleration of every sheep: a = track(v_ref), written to
-  // a_out[0..pop.n). Not thread-safe (scratch buffers): one model per thread.
-  void accelerations(const SheepPopulation& pop, Vec3* a_out);
+  // The capped acceleration of every active sheep: a = track(v_ref), written
+  // to a_out[0..pop.active()). When min_pair_m is not null it receives the
+  // smallest centre distance between two sheep that see each other (at least
+  // one active), +inf if none. Not thread-safe (scratch buffers): one model
+  // per thread.
+  void accelerations(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m = nullptr);
 
   const SheepModelParams& params() const { return params_; }
   const MotionLimits& limits() const { return limits_; }
@@ -65,9 +82,17 @@ class SheepModel {
   MotionLimits limits_;
   double r_safe_m_;
   double sensing_radius_m_;
+  void accelerations_direct(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m);
+  void accelerations_grid(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m);
+  Vec3 finish(const SheepPopulation& pop, int i, const SheepTerms& t) const;
+
   bool use_grid_ = false;
   SpatialGrid grid_;
   std::vector<int> seen_;
+  // Per-sheep sums of the direct path: neighbour positions, velocities,
+  // separation, and neighbour counts.
+  std::vector<Vec3> sum_p_, sum_v_, sep_;
+  std::vector<int> count_;
 };
 
 }  // namespace skyherd

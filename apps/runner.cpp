@@ -20,6 +20,7 @@ const char* navigator_type_name(NavigatorType t) {
   switch (t) {
     case NavigatorType::Idle: return "idle";
     case NavigatorType::Strombom: return "strombom";
+    case NavigatorType::Dwa: return "dwa";
   }
   return "?";
 }

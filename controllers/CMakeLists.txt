@@ -1,4 +1,8 @@
 add_library(skyherd_controllers STATIC
   idle_navigator.cpp strombom_navigator.cpp navigator_factory.cpp
-  dbscan.cpp target_selection.cpp)
-target_link_libraries(skyherd_controllers PUBLIC skyherd_agents)
+  dbscan.cpp target_selection.cpp
+  dwa_navigator.cpp
+  dwa/candidates.cpp dwa/rollout.cpp dwa/worker_pool.cpp dwa/planner.cpp
+  dwa/critic.cpp dwa/critics.cpp dwa/velocity_critic.cpp dwa/position_critic.cpp
+  dwa/observation_critic.cpp dwa/split_critic.cpp dwa/safety_critics.cpp)
+target_link_libraries(skyherd_controllers PUBLIC skyherd_agents Threads::Threads)

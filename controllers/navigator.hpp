@@ -24,11 +24,32 @@ struct NavigatorObservation {
   double goal_radius_m = 0;
 };
 
+struct Plan;
+struct Candidate;
+
+// A replan written out in full when the user asks (explain.json): the plan
+// with every candidate's scores, and what the scores mean.
+struct PlanExplanation {
+  std::int64_t step = 0;
+  double t_s = 0;
+  std::string mode;
+  std::string mode_detail;
+  std::vector<std::string> critic_names;
+  std::vector<double> critic_weights;
+  std::vector<Candidate> candidates;
+  std::shared_ptr<const Plan> plan;
+};
+
 // What a navigator reports about its last decision, for events and rendering.
 struct NavigatorStatus {
-  std::string mode = "none";        // e.g. drive, collect, hold, idle
+  std::string mode = "none";        // e.g. drive, collect, hold, idle, guidance, collection
   std::string mode_detail;          // free text for events.csv (cluster sizes, ...)
-  std::vector<int> cluster_of_sheep;  // by observed index; empty when none
+  std::vector<int> observed_ids;    // the sheep the labels below refer to
+  std::vector<int> cluster_of_sheep;  // label per observed sheep (-1 noise); empty when none
+  std::vector<Vec3> predicted_path_m;  // navigator path of the chosen candidate, if any
+  std::int64_t replans = 0;
+  std::int64_t infeasible_replans = 0;  // replans with no feasible candidate (braked)
+  std::shared_ptr<const PlanExplanation> explanation;  // set once, at navigator.explain_at
 };
 
 class Navigator {

@@ -1,3 +1,4 @@
+#include "controllers/dwa_navigator.hpp"
 #include "controllers/idle_navigator.hpp"
 #include "controllers/navigator.hpp"
 #include "controllers/strombom_navigator.hpp"
@@ -13,6 +14,8 @@ std::unique_ptr<Navigator> make_navigator(const Scenario& s) {
       // The target stays high enough that the navigator's safety sphere clears the floor.
       return std::make_unique<StrombomNavigator>(nav.strombom, nav.limits, nav.tau_s,
                                                  s.altitude_floor_m + s.r_safe_m);
+    case NavigatorType::Dwa:
+      return std::make_unique<DwaNavigator>(s);
   }
   return nullptr;
 }

@@ -6,7 +6,11 @@ double Rng::uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
 
 Vec3 Rng::in_ball(double radius) {
   for (;;) {
-    Vec3 u(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+    // Named draws: the order of evaluation of constructor arguments is unspecified.
+    const double x = uniform(-1, 1);
+    const double y = uniform(-1, 1);
+    const double z = uniform(-1, 1);
+    const Vec3 u(x, y, z);
     if (u.squaredNorm() <= 1.0) return radius * u;
   }
 }

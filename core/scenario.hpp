@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/dwa_params.hpp"
 #include "core/limits.hpp"
 #include "core/vec.hpp"
 
@@ -68,7 +69,7 @@ struct StrombomParams {
   double tracking_gain_per_s = 0;  // v_ref = gain * (target - p), capped
 };
 
-enum class NavigatorType { Idle, Strombom };
+enum class NavigatorType { Idle, Strombom, Dwa };
 
 struct NavigatorSpec {
   NavigatorType type = NavigatorType::Strombom;
@@ -77,6 +78,7 @@ struct NavigatorSpec {
   MotionLimits limits;
   double tau_s = 0;             // tracking time constant of its velocity law
   StrombomParams strombom;
+  DwaParams dwa;
 };
 
 enum class ContactResponse { None, Bounce };

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/integrator.hpp"
 
 static_assert(sizeof(btScalar) == sizeof(double),
               "engine/ must be built against bullet-float64 (BT_USE_DOUBLE_PRECISION)");
@@ -35,10 +36,15 @@ inline bool key_less(int a0, int b0, int a1, int b1) {
 // The ground plane z = 0 with a bounded AABB. btStaticPlaneShape reports an
 // infinite box, which makes every agent a broadphase pair of the ground and
 // costs one narrowphase call per agent per step even for agents flying at
-// 40 m. The half-space below z = 0 is all that can touch: its box ends at
-// z = 0 (Bullet adds its contact-breaking margin on top), so only agents
-// within about r_indiv of the ground reach the narrowphase. The contact
+// 40 m (2.3-2.8x slower overall). The half-space below z = 0 is all that can
+// touch: its box ends at z = 0 (Bullet adds its contact-breaking margin on
+// top), so only agents near the ground reach the narrowphase. The contact
 // itself is still computed by btStaticPlaneShape's algorithm.
+// Its breaking threshold is 0: by default the plane algorithm also keeps
+// points up to ~2 cm above the ground, which the bounce solver treats as
+// speculative contacts and which slow the rebound (0.25-0.5 instead of
+// e = 0.5 times the approach speed, depending on where the step ends).
+// Sphere pairs never make such points, so now both kinds behave alike.
 ATTRIBUTE_ALIGNED16(class) GroundShape : public btStaticPlaneShape {
  public:
   BT_DECLARE_ALIGNED_ALLOCATOR();
@@ -47,6 +53,7 @@ ATTRIBUTE_ALIGNED16(class) GroundShape : public btStaticPlaneShape {
     aabb_min.setValue(-BT_LARGE_FLOAT, -BT_LARGE_FLOAT, -BT_LARGE_FLOAT);
     aabb_max.setValue(BT_LARGE_FLOAT, BT_LARGE_FLOAT, 0);
   }
+  btScalar getContactBreakingThreshold(btScalar) const override { return 0; }
 };
 
 void require(bool ok, const std::string& what) {
@@ -124,9 +131,14 @@ void PhysicsWorld::Impl::build_bounce_world(const WorldState& s) {
                                                       &collision_config);
   dynamics = dw.get();
   dynamics->setGravity(btVector3(0, 0, 0));
-  // Restitution at every approach speed (Bullet's default makes contacts
-  // slower than 0.2 m/s perfectly inelastic; sheep are slow).
+  // A rebound of exactly e times the approach speed, whatever the overlap:
+  // restitution at every approach speed (Bullet's default makes contacts
+  // slower than 0.2 m/s perfectly inelastic; sheep are slow), and every
+  // penetration pushed out by the split impulse, which moves the bodies
+  // without adding velocity (by default overlaps shallower than 4 cm are
+  // pushed out through the velocity: a rebound up to ~25 % too fast).
   dynamics->getSolverInfo().m_restitutionVelocityThreshold = 0;
+  dynamics->getSolverInfo().m_splitImpulsePenetrationThreshold = 0;
   const double e_body = std::sqrt(kRestitution);
 
   btVector3 inertia(0, 0, 0);
@@ -274,10 +286,7 @@ void PhysicsWorld::step(const std::vector<Vec3>& a_mps2, WorldState* state) {
   if (!m.dynamics) {
     // The paper's difference equations, explicit Euler: the position uses the
     // velocity of step k, not the updated one.
-    for (int i = 0; i < m.n_agents; ++i) {
-      p[i] += v[i] * dt;
-      v[i] += a[i] * dt;
-    }
+    for (int i = 0; i < m.n_agents; ++i) euler_step(&p[i], &v[i], a[i], dt);
     state->step += 1;
     m.check_finite(*state);
     for (int i = 0; i < m.n_agents; ++i) m.agent[i]->getWorldTransform().setOrigin(to_bt(p[i]));

@@ -63,6 +63,27 @@ void relation(bool ok, const Locations& where, const std::string& primary,
   fail(locate(where, key), key, what);
 }
 
+// Only for navigator.type dwa: the keys are read whatever the type (so an
+// override can switch to dwa), but a scenario with another navigator does not
+// depend on them (a strombom run with dt > 0.3 s needs no navigator.period).
+void check_dwa_relations(const Scenario& s, const Locations& w) {
+  const DwaParams& d = s.navigator.dwa;
+  relation(
+      d.period_s >= s.dt_s, w, "navigator.period", "dt",
+      "period = " + sec(d.period_s) + " is shorter than dt = " + sec(s.dt_s) + " (period >= dt)");
+  relation(d.horizon_s >= d.period_s, w, "navigator.horizon", "navigator.period",
+           "horizon = " + sec(d.horizon_s) + " is shorter than period = " + sec(d.period_s) +
+               " (horizon >= period)");
+  relation(d.prediction_dt_s <= d.horizon_s, w, "navigator.prediction_dt", "navigator.horizon",
+           "prediction_dt = " + sec(d.prediction_dt_s) +
+               " is longer than horizon = " + sec(d.horizon_s) + " (prediction_dt <= horizon)");
+  const PositionCriticParams& pos = d.critics.position;
+  relation(pos.d_far_m > pos.d_near_m, w, "navigator.critics.position.d_far",
+           "navigator.critics.position.d_near",
+           "d_far = " + m(pos.d_far_m) + " is not larger than d_near = " + m(pos.d_near_m) +
+               " (d_far > d_near)");
+}
+
 void check_relations(const Scenario& s, const Locations& w) {
   relation(s.duration_s >= s.dt_s, w, "duration", "dt",
            "duration = " + sec(s.duration_s) + " is shorter than dt = " + sec(s.dt_s) +
@@ -79,6 +100,7 @@ void check_relations(const Scenario& s, const Locations& w) {
   relation(
       s.navigator.tau_s >= s.dt_s, w, "navigator.tau", "dt",
       "tau = " + sec(s.navigator.tau_s) + " is shorter than dt = " + sec(s.dt_s) + " (tau >= dt)");
+  if (s.navigator.type == NavigatorType::Dwa) check_dwa_relations(s, w);
   const PlacementSpec& p = s.sheep.placement;
   if (p.type != PlacementType::Explicit)
     relation(p.min_spacing_m >= 2 * s.r_indiv_m, w, "sheep.placement.min_spacing", "bodies.r_indiv",

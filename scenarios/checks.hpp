@@ -13,7 +13,8 @@ namespace skyherd {
 //  2. keys given for a placement type that is not the scenario's;
 //  3. relations: duration >= dt, r_safe > r_indiv, tau >= dt, min_spacing >=
 //     2 r_indiv, positions count == sheep.count, region_max >= region_min,
-//     spread_max >= spread_min;
+//     spread_max >= spread_min; with navigator.type dwa also period >= dt,
+//     horizon >= period, prediction_dt <= horizon, d_far > d_near;
 //  4. initial bodies: every sheep and the navigator start at z >= r_indiv, no
 //     two closer than 2 r_indiv.
 void finish_scenario(Scenario* s, const Locations& where);

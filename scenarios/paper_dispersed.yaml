@@ -47,7 +47,7 @@ sheep:
       - {center: [30, -15, 40], spread: 2.5}
 
 navigator:
-  type: strombom            # idle | strombom
+  type: strombom            # idle | strombom | dwa
   start: [0, 30, 35]        # initial position [m]
   sensing_radius: 60        # R_d [m]
   tau: 0.06                 # velocity-tracking time constant, >= dt [s]
@@ -65,6 +65,50 @@ navigator:
     collect_offset_factor: 1.0  # collect point r_a * this behind the straggler [-]
     hold_factor: 3.0        # hold still within hold_factor * r_a of a sheep [-]
     tracking_gain: 0.5      # v_ref = tracking_gain * (target - p), capped [1/s]
+  # The paper's navigator (navigator.type: dwa), section 4.
+  period: 0.3               # replanning and clustering period T_period, >= dt [s]
+  horizon: 2.0              # prediction horizon T_pred, >= period [s]
+  prediction_dt: 0.06       # step of the internal prediction model, <= horizon (default: dt) [s]
+  prediction_radius: 0      # predict sheep within this of the navigator, the others coast; 0: all [m]
+  threads: 1                # threads for the candidate rollouts
+  explain_at: -1            # write explain.json at the first replan at or after this time; < 0: never [s]
+  clustering:               # target selection by DBSCAN (docs/clustering.md)
+    eps: 5.0                # DBSCAN neighbourhood radius [m]
+    min_pts: 1              # DBSCAN core size, the point itself counted
+    separation_threshold: 10.0  # collect only clusters farther than this [m]
+    ignore_shape: cylinder  # none | cylinder | cone: clusters on the way to the goal left alone
+    ignore_radius: 10.0     # radius of the ignore cylinder [m]
+    ignore_half_angle: 20   # half-angle of the ignore cone, < 90 [deg]
+  candidates:
+    n_headings: 12          # horizontal headings over 360 deg
+    hor_levels: [0.5, 1.0]   # horizontal magnitudes in (0, 1], fractions of a_max_hor [-]
+    vert_levels: [-1, 0, 1]  # vertical levels in [-1, 1]: < 0 of a_max_down, > 0 of a_max_up [-]
+    accel_durations: [0.3, 2.0]  # lengths of the accelerating segment [s]
+  critics:                  # the six terms of J; a weight of 0 switches a critic off
+    velocity:
+      weight: 1.0           # weight of the velocity critic [-]
+      phi_max: 60           # gamma falls to 0 at this heading deviation [deg]
+      d_eta: 20             # eta = min(1, distance to goal / d_eta) [m]
+    position:
+      weight: 1.0           # weight of the position critic [-]
+      d_near: 10            # g_far = 0 below this initial distance [m]
+      d_far: 25             # g_far = 1 above it, > d_near [m]
+      standoff: 6           # d_s: preferred distance behind the cluster [m]
+      sigma: 4              # width of the standoff band [m]
+      kappa: 2              # sharpness of "behind" [-]
+    observation:
+      weight: 1.0           # weight of the observation critic [-]
+      beta: 10              # keep the nearest sheep within R_d - beta [m]
+    split:
+      weight: 1.0           # weight of the split critic [-]
+      sigma_w: 5            # w_i = exp(-(d / sigma_w)^2) [m]
+      kappa_b: 2            # b_i = max(0, cos)^kappa_b [-]
+      d_xi: 10              # xi_i = min(1, distance to goal / d_xi) [m]
+    clearance:
+      weight: 1.0           # weight of the clearance critic: navigator-sheep distance below 2 r_safe [-]
+    altitude:
+      weight: 1.0           # weight of the altitude critic [-]
+      z_min: 5              # soft altitude threshold (the hard floor is bodies.altitude_floor) [m]
 
 output:
   record_every: 1           # write every k-th step to trajectory.csv

@@ -17,6 +17,7 @@ Value to_value(bool x) { return x; }
 Value to_value(const Vec3& x) { return x; }
 Value to_value(const std::vector<Vec3>& x) { return x; }
 Value to_value(const std::vector<ClusterSpec>& x) { return x; }
+Value to_value(const std::vector<double>& x) { return x; }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 Value to_value(E x) {
   return EnumValue{static_cast<int>(x)};
@@ -31,6 +32,7 @@ void from_value(const Value& v, std::vector<Vec3>* x) { *x = std::get<std::vecto
 void from_value(const Value& v, std::vector<ClusterSpec>* x) {
   *x = std::get<std::vector<ClusterSpec>>(v);
 }
+void from_value(const Value& v, std::vector<double>* x) { *x = std::get<std::vector<double>>(v); }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 void from_value(const Value& v, E* x) {
   *x = static_cast<E>(std::get<EnumValue>(v).value);
@@ -45,6 +47,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 const Range kAny{};
 const Range kPositive{0, true};
 const Range kNonNegative{0, false};
+const Range kFraction{0, true, 1, false};          // (0, 1]
+const Range kSignedFraction{-1, false, 1, false};  // [-1, 1]
 constexpr std::int64_t kMaxCount = 1000000;
 const std::optional<double> kRequired;  // no default
 
@@ -96,6 +100,16 @@ Entry choice(std::string path, std::vector<Choice> choices, const char* def, std
   return e;
 }
 
+// A list of numbers, each in r; non-empty unless allow_empty.
+Entry number_list(std::string path, Range r, std::vector<double> def, std::string unit,
+                  std::string doc, Getter g, Setter s, bool allow_empty = false) {
+  Entry e = row(std::move(path), Kind::DoubleList, std::move(unit), std::move(doc), g, s);
+  e.range = r;
+  e.non_empty = !allow_empty;
+  e.default_value = std::move(def);
+  return e;
+}
+
 Entry vec3(std::string path, std::string unit, std::string doc, Getter g, Setter s) {
   return row(std::move(path), Kind::Vec3, std::move(unit), std::move(doc), g, s);
 }
@@ -122,7 +136,12 @@ const std::vector<Choice> kPlacementTypes = {
     {"random_clusters", static_cast<int>(PlacementType::RandomClusters)}};
 const std::vector<Choice> kNavigatorTypes = {
     {"idle", static_cast<int>(NavigatorType::Idle)},
-    {"strombom", static_cast<int>(NavigatorType::Strombom)}};
+    {"strombom", static_cast<int>(NavigatorType::Strombom)},
+    {"dwa", static_cast<int>(NavigatorType::Dwa)}};
+const std::vector<Choice> kIgnoreShapes = {
+    {"none", static_cast<int>(IgnoreShapeParam::None)},
+    {"cylinder", static_cast<int>(IgnoreShapeParam::Cylinder)},
+    {"cone", static_cast<int>(IgnoreShapeParam::Cone)}};
 
 std::vector<Entry> run_rows() {
   return {
@@ -147,7 +166,7 @@ std::vector<Entry> run_rows() {
 std::vector<Entry> sheep_rows() {
   return {
       integer("sheep.count", 1, kMaxCount, std::nullopt, "number of sheep N", FIELD(sheep.count)),
-      real("sheep.sensing_radius", kPositive, 15.0, "m", "sheep sensing radius R_s",
+      real("sheep.sensing_radius", kPositive, 10.0, "m", "sheep sensing radius R_s",
            FIELD(sheep.sensing_radius_m)),
       real("sheep.limits.v_max_hor", kPositive, 3.0, "m/s", "horizontal speed cap",
            FIELD(sheep.limits.v_max_hor_mps)),
@@ -167,7 +186,7 @@ std::vector<Entry> sheep_rows() {
            FIELD(sheep.model.w_sep)),
       real("sheep.model.w_ali", kNonNegative, 0.9, "", "alignment weight",
            FIELD(sheep.model.w_ali)),
-      real("sheep.model.w_esc", kNonNegative, 8.0, "m^3/s", "evasion weight",
+      real("sheep.model.w_esc", kNonNegative, 30.0, "m^3/s", "evasion weight",
            FIELD(sheep.model.w_esc)),
       real("sheep.model.w_v", kNonNegative, 0.05, "",
            "virtual resting neighbours in the alignment mean", FIELD(sheep.model.w_v)),
@@ -188,6 +207,7 @@ std::vector<Entry> placement_rows() {
   Entry clusters = row("sheep.placement.clusters", Kind::ClusterList, "m",
                        "sheep in balls {center, spread}; the first clusters take the remainder",
                        FIELD(sheep.placement.clusters));
+  clusters.non_empty = true;
   return {
       choice("sheep.placement.type", kPlacementTypes, nullptr, "how the sheep start",
              FIELD(sheep.placement.type)),
@@ -226,7 +246,7 @@ std::vector<Entry> navigator_rows() {
       choice("navigator.type", kNavigatorTypes, nullptr, "the navigator's controller",
              FIELD(navigator.type)),
       vec3("navigator.start", "m", "initial position", FIELD(navigator.start_m)),
-      real("navigator.sensing_radius", kPositive, 30.0, "m", "navigator sensing radius R_d",
+      real("navigator.sensing_radius", kPositive, 60.0, "m", "navigator sensing radius R_d",
            FIELD(navigator.sensing_radius_m)),
       defaults_to(
           real("navigator.tau", kPositive, kRequired, "s",
@@ -264,9 +284,105 @@ std::vector<Entry> strombom_rows() {
            FIELD(navigator.strombom.collect_offset_factor)),
       real("navigator.strombom.hold_factor", kPositive, 3.0, "",
            "hold still within hold_factor * r_a of a sheep", FIELD(navigator.strombom.hold_factor)),
-      real("navigator.strombom.tracking_gain", kPositive, 1.0, "1/s",
+      real("navigator.strombom.tracking_gain", kPositive, 0.5, "1/s",
            "v_ref = tracking_gain * (target - p), capped",
            FIELD(navigator.strombom.tracking_gain_per_s)),
+  };
+}
+
+// The paper's navigator (NavigatorType::Dwa, core/dwa_params.hpp): its keys sit
+// directly under navigator. (navigator.critics.split.weight, ...).
+std::vector<Entry> dwa_rows() {
+  const Range angle_deg_0_90{0, false, 90, true};    // [0, 90)
+  const Range angle_deg_0_180{0, true, 180, false};  // (0, 180]
+  return {
+      real("navigator.period", kPositive, 0.3, "s",
+           "replanning and clustering period T_period, >= dt", FIELD(navigator.dwa.period_s)),
+      real("navigator.horizon", kPositive, 2.0, "s", "prediction horizon T_pred, >= period",
+           FIELD(navigator.dwa.horizon_s)),
+      defaults_to(real("navigator.prediction_dt", kPositive, kRequired, "s",
+                       "step of the internal prediction model, <= horizon (default: dt)",
+                       FIELD(navigator.dwa.prediction_dt_s)),
+                  "dt"),
+      real("navigator.prediction_radius", kNonNegative, 0.0, "m",
+           "predict sheep within this of the navigator, the others coast (0: every observed "
+           "sheep)",
+           FIELD(navigator.dwa.prediction_radius_m)),
+      integer("navigator.threads", 1, 64, 1, "threads for the candidate rollouts",
+              FIELD(navigator.dwa.threads)),
+      real("navigator.explain_at", kAny, -1.0, "s",
+           "write explain.json for the first replan at or after this time (< 0: never)",
+           FIELD(navigator.dwa.explain_at_s)),
+      real("navigator.clustering.eps", kPositive, 5.0, "m", "DBSCAN neighbourhood radius",
+           FIELD(navigator.dwa.clustering.eps_m)),
+      integer("navigator.clustering.min_pts", 1, INT_MAX, 1,
+              "DBSCAN core size (the point itself counted)",
+              FIELD(navigator.dwa.clustering.min_pts)),
+      real("navigator.clustering.separation_threshold", kNonNegative, 10.0, "m",
+           "collect only clusters farther than this",
+           FIELD(navigator.dwa.clustering.separation_threshold_m)),
+      choice("navigator.clustering.ignore_shape", kIgnoreShapes, "cylinder",
+             "region on the way from the main cluster to the goal whose clusters are left "
+             "alone: none, cylinder or cone",
+             FIELD(navigator.dwa.clustering.ignore_shape)),
+      real("navigator.clustering.ignore_radius", kNonNegative, 10.0, "m",
+           "radius of the ignore cylinder", FIELD(navigator.dwa.clustering.ignore_radius_m)),
+      real("navigator.clustering.ignore_half_angle", angle_deg_0_90, 20.0, "deg",
+           "half-angle of the ignore cone", FIELD(navigator.dwa.clustering.ignore_half_angle_deg)),
+      integer("navigator.candidates.n_headings", 1, 360, 12, "horizontal headings over 360 deg",
+              FIELD(navigator.dwa.candidates.n_headings)),
+      number_list("navigator.candidates.hor_levels", kFraction, {0.5, 1.0}, "",
+                  "horizontal acceleration magnitudes, fractions of a_max_hor",
+                  FIELD(navigator.dwa.candidates.hor_levels)),
+      number_list("navigator.candidates.vert_levels", kSignedFraction, {-1.0, 0.0, 1.0}, "",
+                  "vertical acceleration levels: < 0 of a_max_down, > 0 of a_max_up",
+                  FIELD(navigator.dwa.candidates.vert_levels)),
+      number_list("navigator.candidates.accel_durations", kPositive, {0.3, 2.0}, "s",
+                  "lengths of the accelerating segment",
+                  FIELD(navigator.dwa.candidates.accel_durations_s)),
+      real("navigator.critics.velocity.weight", kNonNegative, 1.0, "",
+           "weight of the velocity critic (0: off)", FIELD(navigator.dwa.critics.velocity.weight)),
+      real("navigator.critics.velocity.phi_max", angle_deg_0_180, 60.0, "deg",
+           "gamma falls to 0 at this heading deviation",
+           FIELD(navigator.dwa.critics.velocity.phi_max_deg)),
+      real("navigator.critics.velocity.d_eta", kPositive, 20.0, "m",
+           "eta = min(1, distance to goal / d_eta)", FIELD(navigator.dwa.critics.velocity.d_eta_m)),
+      real("navigator.critics.position.weight", kNonNegative, 1.0, "",
+           "weight of the position critic (0: off)", FIELD(navigator.dwa.critics.position.weight)),
+      real("navigator.critics.position.d_near", kPositive, 10.0, "m",
+           "g_far = 0 below this initial distance", FIELD(navigator.dwa.critics.position.d_near_m)),
+      real("navigator.critics.position.d_far", kPositive, 25.0, "m",
+           "g_far = 1 above this initial distance, > d_near",
+           FIELD(navigator.dwa.critics.position.d_far_m)),
+      real("navigator.critics.position.standoff", kPositive, 6.0, "m",
+           "d_s: preferred distance behind the cluster",
+           FIELD(navigator.dwa.critics.position.standoff_m)),
+      real("navigator.critics.position.sigma", kPositive, 4.0, "m", "width of the standoff band",
+           FIELD(navigator.dwa.critics.position.sigma_m)),
+      real("navigator.critics.position.kappa", kPositive, 2.0, "", "sharpness of \"behind\"",
+           FIELD(navigator.dwa.critics.position.kappa)),
+      real("navigator.critics.observation.weight", kNonNegative, 1.0, "",
+           "weight of the observation critic (0: off)",
+           FIELD(navigator.dwa.critics.observation.weight)),
+      real("navigator.critics.observation.beta", kNonNegative, 10.0, "m",
+           "keep the nearest sheep within R_d - beta",
+           FIELD(navigator.dwa.critics.observation.beta_m)),
+      real("navigator.critics.split.weight", kNonNegative, 1.0, "",
+           "weight of the split critic (0: off)", FIELD(navigator.dwa.critics.split.weight)),
+      real("navigator.critics.split.sigma_w", kPositive, 5.0, "m", "w_i = exp(-(d / sigma_w)^2)",
+           FIELD(navigator.dwa.critics.split.sigma_w_m)),
+      real("navigator.critics.split.kappa_b", kPositive, 2.0, "", "b_i = max(0, cos)^kappa_b",
+           FIELD(navigator.dwa.critics.split.kappa_b)),
+      real("navigator.critics.split.d_xi", kPositive, 10.0, "m",
+           "xi_i = min(1, distance to goal / d_xi)", FIELD(navigator.dwa.critics.split.d_xi_m)),
+      real("navigator.critics.clearance.weight", kNonNegative, 1.0, "",
+           "weight of the clearance critic, penalising sheep closer than 2 r_safe (0: off)",
+           FIELD(navigator.dwa.critics.clearance.weight)),
+      real("navigator.critics.altitude.weight", kNonNegative, 1.0, "",
+           "weight of the altitude critic (0: off)", FIELD(navigator.dwa.critics.altitude.weight)),
+      real("navigator.critics.altitude.z_min", kNonNegative, 5.0, "m",
+           "soft altitude threshold (the hard floor is bodies.altitude_floor)",
+           FIELD(navigator.dwa.critics.altitude.z_min_m)),
   };
 }
 
@@ -282,7 +398,7 @@ std::vector<Entry> output_rows() {
 std::vector<Entry> build_table() {
   std::vector<Entry> all;
   for (auto part : {run_rows(), sheep_rows(), placement_rows(), navigator_rows(), strombom_rows(),
-                    output_rows()})
+                    dwa_rows(), output_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
 }
@@ -307,15 +423,19 @@ int edit_distance(const std::string& a, const std::string& b) {
   return d[n][m];
 }
 
-// "> 0", ">= 1", "from 1 to 1000000"; integer bounds printed as integers.
+// "> 0", ">= 1", "from 1 to 1000000" (both ends included), "> 0 and <= 1";
+// integer bounds printed as integers.
 std::string bound_text(const Range& r, bool integer) {
   auto text = [&](double x) {
     return integer ? std::to_string(static_cast<std::int64_t>(x)) : format_number(x);
   };
   const bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);
-  if (has_lo && has_hi) return "from " + text(r.lo) + " to " + text(r.hi);
-  if (has_lo) return (r.lo_open ? "> " : ">= ") + text(r.lo);
-  if (has_hi) return (r.hi_open ? "< " : "<= ") + text(r.hi);
+  const std::string lo = (r.lo_open ? "> " : ">= ") + text(r.lo);
+  const std::string hi = (r.hi_open ? "< " : "<= ") + text(r.hi);
+  if (has_lo && has_hi)
+    return r.lo_open || r.hi_open ? lo + " and " + hi : "from " + text(r.lo) + " to " + text(r.hi);
+  if (has_lo) return lo;
+  if (has_hi) return hi;
   return "";
 }
 
@@ -415,6 +535,12 @@ std::string allowed(const Entry& e) {
       return with_unit("a list of [x, y, z] positions", e.unit);
     case Kind::ClusterList:
       return with_unit("a non-empty list of {center: [x, y, z], spread: >= 0}", e.unit);
+    case Kind::DoubleList: {
+      const std::string bound = bound_text(e.range, false);
+      return with_unit(std::string(e.non_empty ? "a non-empty list" : "a list") +
+                           " of finite numbers" + (bound.empty() ? "" : ", each " + bound),
+                       e.unit);
+    }
   }
   return "";
 }
@@ -439,6 +565,12 @@ std::string format_vec3(const Vec3& v) {
 
 std::string format_cluster(const ClusterSpec& c) {
   return "{center: " + format_vec3(c.center_m) + ", spread: " + format_number(c.spread_m) + "}";
+}
+
+std::string format_number_list(const std::vector<double>& v) {
+  std::string out;
+  for (const double x : v) out += (out.empty() ? "" : ", ") + format_number(x);
+  return "[" + out + "]";
 }
 
 std::string format_value(const Entry& e, const Value& v) {
@@ -467,6 +599,8 @@ std::string format_value(const Entry& e, const Value& v) {
         out += (out.empty() ? "" : ", ") + format_cluster(c);
       return "[" + out + "]";
     }
+    case Kind::DoubleList:
+      return format_number_list(std::get<std::vector<double>>(v));
   }
   return "";
 }

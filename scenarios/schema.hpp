@@ -15,7 +15,7 @@
 
 namespace skyherd::schema {
 
-enum class Kind { Uint, Int, Double, Bool, Enum, Vec3, Vec3List, ClusterList };
+enum class Kind { Uint, Int, Double, Bool, Enum, Vec3, Vec3List, ClusterList, DoubleList };
 
 // An enum field's value as its integer (static_cast of the C++ enum).
 struct EnumValue {
@@ -23,9 +23,9 @@ struct EnumValue {
 };
 
 // One key's value, by Kind in order: Uint, Int, Double, Bool, Enum, Vec3,
-// Vec3List, ClusterList.
+// Vec3List, ClusterList, DoubleList.
 using Value = std::variant<std::uint64_t, std::int64_t, double, bool, EnumValue, Vec3,
-                           std::vector<Vec3>, std::vector<ClusterSpec>>;
+                           std::vector<Vec3>, std::vector<ClusterSpec>, std::vector<double>>;
 
 // One allowed name of an enum key and the enum's value.
 struct Choice {
@@ -47,7 +47,8 @@ using Setter = void (*)(Scenario&, const Value&);
 struct Entry {
   std::string path;  // dotted key path, e.g. "sheep.limits.v_max_hor"
   Kind kind = Kind::Double;
-  Range range;                         // Uint, Int, Double
+  Range range;                         // Uint, Int, Double; each element of a DoubleList
+  bool non_empty = false;              // ClusterList, DoubleList: an empty list is an error
   std::vector<Choice> choices;         // Enum
   std::optional<Value> default_value;  // none and no default_from: required
   std::string default_from;            // the default is this key's value
@@ -90,7 +91,8 @@ bool is_active(const Entry& e, const Scenario& s);
 std::string choice_name(const Entry& e, int value);
 std::optional<int> choice_value(const Entry& e, const std::string& name);
 
-// Human text of what the key accepts, with its unit: "a finite number > 0, in s".
+// Human text of what the key accepts, with its unit: "a finite number > 0, in s",
+// "a non-empty list of finite numbers, each > 0 and <= 1".
 std::string allowed(const Entry& e);
 // True when a number lies in the row's range.
 bool in_range(const Entry& e, double x);
@@ -100,6 +102,8 @@ std::string format_number(double x);
 // "[x, y, z]" and "{center: [x, y, z], spread: s}".
 std::string format_vec3(const Vec3& v);
 std::string format_cluster(const ClusterSpec& c);
+// "[x, y, ...]" (each number as format_number; "[]" when empty).
+std::string format_number_list(const std::vector<double>& v);
 // A scalar or flow-style YAML rendering of a value ("[1, 2, 3]", "true", ...).
 std::string format_value(const Entry& e, const Value& v);
 

@@ -270,8 +270,30 @@ class Reader {
         return vec3_list(e, n, at, src);
       case Kind::ClusterList:
         return cluster_list(e, n, at, src);
+      case Kind::DoubleList:
+        return number_list(e, n, at, src);
     }
     return {};
+  }
+
+  // Each element a finite number in the row's range; errors name "path[i]"
+  // and point at the element.
+  std::vector<double> number_list(const Entry& e, const YAML::Node& n, const Loc& at,
+                                  const Source& src) {
+    const std::string allowed = schema::allowed(e);
+    if (!n.IsSequence()) expected(at, e.path, "a list", n, allowed);
+    if (e.non_empty && n.size() == 0) fail(at, e.path, "the list is empty (" + allowed + ")");
+    std::vector<double> out;
+    for (size_t i = 0; i < n.size(); ++i) {
+      const YAML::Node item = n[i];
+      const std::string path = e.path + "[" + std::to_string(i) + "]";
+      const Loc item_at = item.IsNull() ? at : loc_of(src, item.Mark());
+      (*where_)[path] = item_at;
+      const double x = read_number(item, path, item_at, allowed);
+      if (!schema::in_range(e, x)) out_of_range(e, item.Scalar(), item_at, path);
+      out.push_back(x);
+    }
+    return out;
   }
 
   std::vector<Vec3> vec3_list(const Entry& e, const YAML::Node& n, const Loc& at,
@@ -291,7 +313,8 @@ class Reader {
   std::vector<ClusterSpec> cluster_list(const Entry& e, const YAML::Node& n, const Loc& at,
                                         const Source& src) {
     if (!n.IsSequence()) expected(at, e.path, "a list", n, schema::allowed(e));
-    if (n.size() == 0) fail(at, e.path, "the list is empty (" + schema::allowed(e) + ")");
+    if (e.non_empty && n.size() == 0)
+      fail(at, e.path, "the list is empty (" + schema::allowed(e) + ")");
     std::vector<ClusterSpec> out;
     for (size_t i = 0; i < n.size(); ++i) {
       const YAML::Node item = n[i];

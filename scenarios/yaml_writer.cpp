@@ -1,5 +1,6 @@
 // to_yaml and scenario_key_paths, driven by the schema: every key in use,
-// block style, numbers in the shortest form that reads back exactly.
+// block style (lists of numbers in flow style, [0.5, 1]), numbers in the
+// shortest form that reads back exactly.
 #include <string>
 #include <vector>
 

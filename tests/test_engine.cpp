@@ -120,7 +120,7 @@ TEST(Engine, ContactsOfDenseRandomConfigurationsEqualBruteForce) {
   for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
     Rng rng(seed);
     const int n = 300 + 50 * static_cast<int>(seed);  // 350..550 agents
-    // About 12% of the box volume is sphere: hundreds of touching pairs; the
+    // 11-17 % of the box volume is sphere: hundreds of touching pairs; the
     // box starts below z = r so some agents touch the ground.
     const std::vector<Vec3> p = random_box(rng, n, 12.0, 0.1);
     WorldState s = make_state(p, std::vector<Vec3>(n, Vec3::Zero()));
@@ -350,12 +350,12 @@ TEST(Engine, BounceKeepsHeadOnAgentsApartAndSeparatesThem) {
   // Detection is discrete: the pair can close by at most the relative speed
   // times dt (1 m/s x 0.06 s) before Bullet sees and resolves the contact.
   EXPECT_GT(d_min, 2 * r - 1.0 * kDt - 1e-9);
-  // They separate: moving apart, outside contact at the end, each with about
+  // They separate: moving apart, outside contact at the end, each with
   // e = 0.5 times its approach speed (0.25 m/s), along x only.
   EXPECT_LT(s.v_mps[0].x(), 0);
   EXPECT_GT(s.v_mps[1].x(), 0);
-  EXPECT_NEAR(s.v_mps[0].x(), -0.25, 0.05);
-  EXPECT_NEAR(s.v_mps[1].x(), 0.25, 0.05);
+  EXPECT_NEAR(s.v_mps[0].x(), -0.25, 1e-9);
+  EXPECT_NEAR(s.v_mps[1].x(), 0.25, 1e-9);
   EXPECT_NEAR(s.v_mps[0].y(), 0, 1e-12);
   EXPECT_NEAR(s.v_mps[0].z(), 0, 1e-12);
   EXPECT_GT((s.p_m[0] - s.p_m[1]).norm(), 2 * r + 1.0);
@@ -382,7 +382,7 @@ TEST(Engine, BounceOffTheGround) {
     z_min = std::min(z_min, s.p_m[0].z());
   }
   EXPECT_GT(z_min, r - 1.0 * kDt - 1e-9);
-  EXPECT_NEAR(s.v_mps[0].z(), 0.5, 0.1);  // e = 0.5 of 1 m/s, upward
+  EXPECT_NEAR(s.v_mps[0].z(), 0.5, 1e-9);  // e = 0.5 of 1 m/s, upward
   EXPECT_GT(s.p_m[0].z(), r);
 }
 

@@ -76,6 +76,13 @@ bool contains(const std::string& s, const std::string& part) {
     EXPECT_TRUE(starts_with(msg_, prefix)) << "message: " << msg_; \
   } while (0)
 
+// kBase with `extra` (keys of the navigator map, indented by 2) after
+// navigator.start, so the first extra line is line 18; and navigator.type dwa.
+std::string dwa_with(const std::string& extra) {
+  return edit("  type: idle\n", "  type: dwa\n",
+              edit("  start: [0, 50, 10]\n", "  start: [0, 50, 10]\n" + extra));
+}
+
 std::string cluster_yaml(int count, const std::string& clusters, const std::string& seed = "7") {
   return "seed: " + seed +
          "\ndt: 0.06\nduration: 10\ngoal: {position: [0, -100, 40], radius: 5}\n"
@@ -108,6 +115,45 @@ void expect_same_limits(const MotionLimits& a, const MotionLimits& b) {
   EXPECT_EQ(a.a_max_hor_mps2, b.a_max_hor_mps2);
   EXPECT_EQ(a.a_max_up_mps2, b.a_max_up_mps2);
   EXPECT_EQ(a.a_max_down_mps2, b.a_max_down_mps2);
+}
+
+void expect_same_dwa(const DwaParams& a, const DwaParams& b) {
+  EXPECT_EQ(a.period_s, b.period_s);
+  EXPECT_EQ(a.horizon_s, b.horizon_s);
+  EXPECT_EQ(a.prediction_dt_s, b.prediction_dt_s);
+  EXPECT_EQ(a.prediction_radius_m, b.prediction_radius_m);
+  EXPECT_EQ(a.threads, b.threads);
+  EXPECT_EQ(a.explain_at_s, b.explain_at_s);
+  const DwaClusteringParams &ca = a.clustering, &cb = b.clustering;
+  EXPECT_EQ(ca.eps_m, cb.eps_m);
+  EXPECT_EQ(ca.min_pts, cb.min_pts);
+  EXPECT_EQ(ca.separation_threshold_m, cb.separation_threshold_m);
+  EXPECT_EQ(ca.ignore_shape, cb.ignore_shape);
+  EXPECT_EQ(ca.ignore_radius_m, cb.ignore_radius_m);
+  EXPECT_EQ(ca.ignore_half_angle_deg, cb.ignore_half_angle_deg);
+  EXPECT_EQ(a.candidates.n_headings, b.candidates.n_headings);
+  EXPECT_EQ(a.candidates.hor_levels, b.candidates.hor_levels);
+  EXPECT_EQ(a.candidates.vert_levels, b.candidates.vert_levels);
+  EXPECT_EQ(a.candidates.accel_durations_s, b.candidates.accel_durations_s);
+  const DwaCriticParams &ka = a.critics, &kb = b.critics;
+  EXPECT_EQ(ka.velocity.weight, kb.velocity.weight);
+  EXPECT_EQ(ka.velocity.phi_max_deg, kb.velocity.phi_max_deg);
+  EXPECT_EQ(ka.velocity.d_eta_m, kb.velocity.d_eta_m);
+  EXPECT_EQ(ka.position.weight, kb.position.weight);
+  EXPECT_EQ(ka.position.d_near_m, kb.position.d_near_m);
+  EXPECT_EQ(ka.position.d_far_m, kb.position.d_far_m);
+  EXPECT_EQ(ka.position.standoff_m, kb.position.standoff_m);
+  EXPECT_EQ(ka.position.sigma_m, kb.position.sigma_m);
+  EXPECT_EQ(ka.position.kappa, kb.position.kappa);
+  EXPECT_EQ(ka.observation.weight, kb.observation.weight);
+  EXPECT_EQ(ka.observation.beta_m, kb.observation.beta_m);
+  EXPECT_EQ(ka.split.weight, kb.split.weight);
+  EXPECT_EQ(ka.split.sigma_w_m, kb.split.sigma_w_m);
+  EXPECT_EQ(ka.split.kappa_b, kb.split.kappa_b);
+  EXPECT_EQ(ka.split.d_xi_m, kb.split.d_xi_m);
+  EXPECT_EQ(ka.clearance.weight, kb.clearance.weight);
+  EXPECT_EQ(ka.altitude.weight, kb.altitude.weight);
+  EXPECT_EQ(ka.altitude.z_min_m, kb.altitude.z_min_m);
 }
 
 // Every field but source_path, exactly.
@@ -162,6 +208,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(na.strombom.collect_offset_factor, nb.strombom.collect_offset_factor);
   EXPECT_EQ(na.strombom.hold_factor, nb.strombom.hold_factor);
   EXPECT_EQ(na.strombom.tracking_gain_per_s, nb.strombom.tracking_gain_per_s);
+  expect_same_dwa(na.dwa, nb.dwa);
   EXPECT_EQ(a.record_every, b.record_every);
 }
 
@@ -186,17 +233,72 @@ TEST(ScenarioLoad, DefaultsApplied) {
   EXPECT_EQ(s.altitude_floor_m, 1.0);
   EXPECT_EQ(s.contact_response, ContactResponse::None);
   EXPECT_TRUE(s.stop_when_all_in_goal);
-  EXPECT_EQ(s.sheep.sensing_radius_m, 15);
+  EXPECT_EQ(s.sheep.sensing_radius_m, 10);
   EXPECT_EQ(s.sheep.limits.v_max_hor_mps, 3.0);
   EXPECT_EQ(s.sheep.limits.a_max_down_mps2, 1.5);
-  EXPECT_EQ(s.sheep.model.w_esc, 8.0);
+  EXPECT_EQ(s.sheep.model.w_esc, 30.0);
   EXPECT_EQ(s.sheep.model.delta_m, 0.5);
   EXPECT_EQ(s.sheep.placement.min_spacing_m, 2.0);
-  EXPECT_EQ(s.navigator.sensing_radius_m, 30);
+  EXPECT_EQ(s.navigator.sensing_radius_m, 60);
   EXPECT_EQ(s.navigator.limits.v_max_hor_mps, 6.0);
   EXPECT_EQ(s.navigator.strombom.collect_exponent, 0.6667);
-  EXPECT_EQ(s.navigator.strombom.tracking_gain_per_s, 1.0);
+  EXPECT_EQ(s.navigator.strombom.tracking_gain_per_s, 0.5);
   EXPECT_EQ(s.record_every, 1);
+}
+
+TEST(ScenarioLoad, DwaDefaultsApplied) {
+  const DwaParams d = parse_scenario(kBase, "base.yaml").navigator.dwa;
+  EXPECT_EQ(d.period_s, 0.3);
+  EXPECT_EQ(d.horizon_s, 2.0);
+  EXPECT_EQ(d.prediction_dt_s, 0.06);  // defaults to dt
+  EXPECT_EQ(d.prediction_radius_m, 0);
+  EXPECT_EQ(d.threads, 1);
+  EXPECT_EQ(d.explain_at_s, -1);
+  EXPECT_EQ(d.clustering.eps_m, 5.0);
+  EXPECT_EQ(d.clustering.min_pts, 1);
+  EXPECT_EQ(d.clustering.separation_threshold_m, 10.0);
+  EXPECT_EQ(d.clustering.ignore_shape, IgnoreShapeParam::Cylinder);
+  EXPECT_EQ(d.clustering.ignore_radius_m, 10.0);
+  EXPECT_EQ(d.clustering.ignore_half_angle_deg, 20.0);
+  EXPECT_EQ(d.candidates.n_headings, 12);
+  EXPECT_EQ(d.candidates.hor_levels, (std::vector<double>{0.5, 1.0}));
+  EXPECT_EQ(d.candidates.vert_levels, (std::vector<double>{-1, 0, 1}));
+  EXPECT_EQ(d.candidates.accel_durations_s, (std::vector<double>{0.3, 2.0}));
+  EXPECT_EQ(d.critics.velocity.weight, 1.0);
+  EXPECT_EQ(d.critics.velocity.phi_max_deg, 60);
+  EXPECT_EQ(d.critics.velocity.d_eta_m, 20);
+  EXPECT_EQ(d.critics.position.weight, 1.0);
+  EXPECT_EQ(d.critics.position.d_near_m, 10);
+  EXPECT_EQ(d.critics.position.d_far_m, 25);
+  EXPECT_EQ(d.critics.position.standoff_m, 6);
+  EXPECT_EQ(d.critics.position.sigma_m, 4);
+  EXPECT_EQ(d.critics.position.kappa, 2);
+  EXPECT_EQ(d.critics.observation.weight, 1.0);
+  EXPECT_EQ(d.critics.observation.beta_m, 10);
+  EXPECT_EQ(d.critics.split.weight, 1.0);
+  EXPECT_EQ(d.critics.split.sigma_w_m, 5);
+  EXPECT_EQ(d.critics.split.kappa_b, 2);
+  EXPECT_EQ(d.critics.split.d_xi_m, 10);
+  EXPECT_EQ(d.critics.clearance.weight, 1.0);
+  EXPECT_EQ(d.critics.altitude.weight, 1.0);
+  EXPECT_EQ(d.critics.altitude.z_min_m, 5);
+  // prediction_dt follows an overridden dt, like tau.
+  EXPECT_EQ(parse_scenario(kBase, "base.yaml", {"dt=0.1"}).navigator.dwa.prediction_dt_s, 0.1);
+}
+
+TEST(ScenarioLoad, DwaNavigatorAccepted) {
+  const Scenario s =
+      parse_scenario(edit("  type: idle\n",
+                          "  type: dwa\n  threads: 4\n  clustering: {ignore_shape: cone}\n"
+                          "  critics:\n    split: {weight: 0.5}\n"),
+                     "dwa.yaml");
+  EXPECT_EQ(s.navigator.type, NavigatorType::Dwa);
+  EXPECT_EQ(s.navigator.dwa.threads, 4);
+  EXPECT_EQ(s.navigator.dwa.clustering.ignore_shape, IgnoreShapeParam::Cone);
+  EXPECT_EQ(s.navigator.dwa.critics.split.weight, 0.5);
+  EXPECT_EQ(s.navigator.dwa.critics.position.weight, 1.0);  // the others keep their defaults
+  EXPECT_EQ(load_scenario(kPaperFile, {"navigator.type=dwa"}).navigator.type, NavigatorType::Dwa);
+  EXPECT_TRUE(contains(to_yaml(s), "\n  type: dwa  #")) << to_yaml(s);
 }
 
 TEST(ScenarioLoad, TauDefaultFollowsOverriddenDt) {
@@ -247,6 +349,18 @@ TEST(ScenarioLoad, PaperFileWritesEveryKey) {
     const std::string leaf = path.substr(path.rfind('.') + 1);
     EXPECT_TRUE(contains(text, leaf + ":")) << path;
   }
+}
+
+// The schema defaults are the paper's values: the paper file reduced to its
+// required keys gives the same scenario.
+TEST(ScenarioLoad, PaperFileValuesAreTheDefaults) {
+  const std::string required =
+      "seed: 1\ndt: 0.06\nduration: 200\ngoal: {position: [0, -100, 40], radius: 5}\n"
+      "sheep:\n  count: 14\n  placement:\n    type: clusters\n    clusters:\n"
+      "      - {center: [-30, 10, 30], spread: 3}\n      - {center: [25, 30, 35], spread: 3}\n"
+      "      - {center: [5, -20, 25], spread: 2.5}\n      - {center: [30, -15, 40], spread: 2.5}\n"
+      "navigator: {type: strombom, start: [0, 30, 35]}\n";
+  expect_same(load_scenario(kPaperFile), parse_scenario(required, "required.yaml"));
 }
 
 TEST(ScenarioLoad, MissingFile) {
@@ -383,7 +497,7 @@ TEST(ScenarioErrors, MissingRequiredKey) {
   EXPECT_ERROR_PREFIX(error_of(edit("seed: 7\n", "")), "bad.yaml:1:1: seed: missing required key");
   EXPECT_ERROR_PREFIX(
       error_of(edit("  type: idle\n", "")),
-      "bad.yaml:16:3: navigator.type: missing required key (one of: idle, strombom)");
+      "bad.yaml:16:3: navigator.type: missing required key (one of: idle, strombom, dwa)");
   EXPECT_ERROR_PREFIX(
       error_of(edit("    positions:\n      - [0, 0, 10]\n      - [5, 0, 10]\n      - [10, 0, 10]\n",
                     "")),
@@ -446,6 +560,66 @@ TEST(ScenarioErrors, RelationsBetweenKeys) {
                            "[10, 1, 30], spread_min: 3, spread_max: 2, "
                            "min_center_gap: 0}")),
       "bad.yaml:9:105: sheep.placement.random.spread_max: spread_max = 2 m is less");
+}
+
+TEST(ScenarioErrors, DwaRelations) {
+  // horizon < period: points at the horizon given.
+  EXPECT_EQ(error_of(dwa_with("  horizon: 0.2\n")),
+            "bad.yaml:18:12: navigator.horizon: horizon = 0.2 s is shorter than period = 0.3 s "
+            "(horizon >= period)");
+  // horizon == period is fine.
+  EXPECT_EQ(error_of(dwa_with("  period: 0.5\n  horizon: 0.5\n")), "");
+  // d_far <= d_near: d_far is not given, so the error points at d_near.
+  EXPECT_EQ(error_of(dwa_with("  critics:\n    position: {d_near: 30}\n")),
+            "bad.yaml:19:24: navigator.critics.position.d_near: d_far = 25 m is not larger than "
+            "d_near = 30 m (d_far > d_near)");
+  EXPECT_ERROR_PREFIX(
+      error_of(dwa_with("  critics:\n    position:\n      d_near: 10\n      d_far: 10\n")),
+      "bad.yaml:21:14: navigator.critics.position.d_far: d_far = 10 m is not larger than d_near");
+  // period < dt, by override.
+  EXPECT_EQ(error_of(dwa_with(""), {"navigator.period=0.05"}),
+            "--set:1:18: navigator.period: period = 0.05 s is shorter than dt = 0.06 s "
+            "(period >= dt)");
+  // prediction_dt > horizon (with its default dt it cannot be: horizon >= period >= dt).
+  EXPECT_EQ(error_of(dwa_with("  prediction_dt: 2.5\n")),
+            "bad.yaml:18:18: navigator.prediction_dt: prediction_dt = 2.5 s is longer than "
+            "horizon = 2 s (prediction_dt <= horizon)");
+  // Checked only when navigator.type is dwa: the same keys load with idle.
+  EXPECT_EQ(error_of(edit("  start: [0, 50, 10]\n", "  start: [0, 50, 10]\n  horizon: 0.2\n")), "");
+  EXPECT_ERROR_PREFIX(
+      error_of(edit("  start: [0, 50, 10]\n", "  start: [0, 50, 10]\n  horizon: 0.2\n"),
+               {"navigator.type=dwa"}),
+      "bad.yaml:18:12: navigator.horizon: horizon = 0.2 s is shorter");
+}
+
+TEST(ScenarioErrors, DwaRanges) {
+  EXPECT_EQ(error_of(dwa_with("  threads: 65\n")),
+            "bad.yaml:18:12: navigator.threads: 65 is out of range (an integer from 1 to 64)");
+  EXPECT_EQ(error_of(dwa_with("  clustering: {ignore_half_angle: 90}\n")),
+            "bad.yaml:18:35: navigator.clustering.ignore_half_angle: 90 is out of range (a finite "
+            "number >= 0 and < 90, in deg)");
+  EXPECT_EQ(error_of(dwa_with("  critics: {velocity: {phi_max: 0}}\n")),
+            "bad.yaml:18:33: navigator.critics.velocity.phi_max: 0 is out of range (a finite "
+            "number > 0 and <= 180, in deg)");
+  EXPECT_ERROR_PREFIX(error_of(dwa_with("  critics: {altitude: {weight: -1}}\n")),
+                      "bad.yaml:18:32: navigator.critics.altitude.weight: -1 is out of range");
+  EXPECT_ERROR_PREFIX(error_of(dwa_with("  explain_at: .inf\n")),
+                      "bad.yaml:18:15: navigator.explain_at: .inf is not a finite number");
+  EXPECT_EQ(error_of(dwa_with("  explain_at: 12.5\n  prediction_radius: 40\n")), "");
+}
+
+TEST(ScenarioErrors, UnknownCriticKeyWithDidYouMean) {
+  EXPECT_EQ(error_of(dwa_with("  critics:\n    veloctiy: {weight: 1}\n")),
+            "bad.yaml:19:5: navigator.critics.veloctiy: unknown key (did you mean 'velocity'?)");
+  EXPECT_EQ(error_of(dwa_with("  critics:\n    split:\n      wieght: 2\n")),
+            "bad.yaml:20:7: navigator.critics.split.wieght: unknown key (did you mean 'weight'?)");
+  EXPECT_EQ(error_of(kBase, {"navigator.critics.split.wieght=2"}),
+            "--set:1:1: navigator.critics.split.wieght: unknown key (did you mean "
+            "'navigator.critics.split.weight'?)");
+  // A DWA key under the wrong section is pointed to its place.
+  EXPECT_EQ(error_of(dwa_with("  critics:\n    d_far: 20\n")),
+            "bad.yaml:19:5: navigator.critics.d_far: unknown key here (did you mean "
+            "'navigator.critics.position.d_far'?)");
 }
 
 TEST(ScenarioErrors, NonFiniteNumbers) {
@@ -536,8 +710,12 @@ TEST(ScenarioErrors, InvalidPlacementAndNavigatorType) {
   EXPECT_EQ(error_of(edit("type: explicit", "type: grid")),
             "bad.yaml:10:11: sheep.placement.type: 'grid' is not allowed (one of: explicit, "
             "clusters, random_clusters)");
-  EXPECT_EQ(error_of(edit("type: idle", "type: dwa")),
-            "bad.yaml:16:9: navigator.type: 'dwa' is not allowed (one of: idle, strombom)");
+  EXPECT_EQ(error_of(edit("type: idle", "type: mpc")),
+            "bad.yaml:16:9: navigator.type: 'mpc' is not allowed (one of: idle, strombom, dwa)");
+  EXPECT_EQ(
+      error_of(edit("  type: idle\n", "  type: idle\n  clustering:\n    ignore_shape: ball\n")),
+      "bad.yaml:18:19: navigator.clustering.ignore_shape: 'ball' is not allowed (one of: "
+      "none, cylinder, cone)");
   EXPECT_ERROR_PREFIX(
       error_of(edit("seed: 7\n", "seed: 7\nbodies: {contact_response: soft}\n")),
       "bad.yaml:2:28: bodies.contact_response: 'soft' is not allowed (one of: none, bounce)");
@@ -550,6 +728,85 @@ TEST(ScenarioErrors, SyntaxError) {
                       "bad.yaml:7:7: (yaml): syntax error: illegal map value");
   EXPECT_ERROR_PREFIX(error_of(kBase + "---\nseed: 1\n"),
                       "bad.yaml:19:1: (root): more than one YAML document");
+}
+
+// ---- lists of numbers ------------------------------------------------------------------
+
+TEST(ScenarioNumberList, ParseFlowAndBlock) {
+  const Scenario s =
+      parse_scenario(dwa_with("  candidates:\n    hor_levels: [0.25, .5, 1]\n    vert_levels:\n"
+                              "      - -0.5\n      - +0.5\n    accel_durations: [3]\n"),
+                     "l.yaml");
+  EXPECT_EQ(s.navigator.dwa.candidates.hor_levels, (std::vector<double>{0.25, 0.5, 1}));
+  EXPECT_EQ(s.navigator.dwa.candidates.vert_levels, (std::vector<double>{-0.5, 0.5}));
+  EXPECT_EQ(s.navigator.dwa.candidates.accel_durations_s, (std::vector<double>{3}));
+}
+
+TEST(ScenarioNumberList, WrittenInFlowStyleAndRoundTripsExactly) {
+  const Scenario a = parse_scenario(
+      dwa_with("  candidates:\n    hor_levels: [0.1, 0.30000000000000004, 1e-300, 1]\n"
+               "    accel_durations: [0.0333333333333333, 2]\n"),
+      "a.yaml");
+  const std::string yaml = to_yaml(a);
+  EXPECT_TRUE(contains(yaml, "\n    hor_levels: [0.1, 0.30000000000000004, 1e-300, 1]  # "))
+      << yaml;
+  EXPECT_TRUE(contains(yaml, "\n    vert_levels: [-1, 0, 1]  # ")) << yaml;
+  EXPECT_TRUE(contains(yaml, "\n    accel_durations: [0.0333333333333333, 2]  # ")) << yaml;
+  const Scenario b = parse_scenario(yaml, "a2.yaml");
+  expect_same(a, b);
+  EXPECT_EQ(b.navigator.dwa.candidates.hor_levels[1], 0.30000000000000004);
+  EXPECT_EQ(to_yaml(b), yaml);
+}
+
+TEST(ScenarioNumberList, Override) {
+  const Scenario s =
+      load_scenario(kPaperFile, {"navigator.candidates.hor_levels=[0.25,0.5,1]",
+                                 "navigator.candidates={vert_levels: [0], n_headings: 8}"});
+  EXPECT_EQ(s.navigator.dwa.candidates.hor_levels, (std::vector<double>{0.25, 0.5, 1}));
+  EXPECT_EQ(s.navigator.dwa.candidates.vert_levels, (std::vector<double>{0}));
+  EXPECT_EQ(s.navigator.dwa.candidates.n_headings, 8);
+  EXPECT_EQ(s.navigator.dwa.candidates.accel_durations_s, (std::vector<double>{0.3, 2.0}));
+  // An element out of range: the override's column of that element.
+  EXPECT_EQ(error_of(kBase, {"navigator.candidates.hor_levels=[0.25,1.5]"}),
+            "--set:1:39: navigator.candidates.hor_levels[1]: 1.5 is out of range (a non-empty "
+            "list of finite numbers, each > 0 and <= 1)");
+  EXPECT_ERROR_PREFIX(error_of(kBase, {"navigator.candidates.accel_durations=[]"}),
+                      "--set:1:38: navigator.candidates.accel_durations: the list is empty");
+}
+
+TEST(ScenarioNumberList, ElementOutOfRangePointsAtTheElement) {
+  // Flow style: line 19, the column of the element.
+  EXPECT_EQ(error_of(dwa_with("  candidates:\n    hor_levels: [0.5, 0, 1]\n")),
+            "bad.yaml:19:23: navigator.candidates.hor_levels[1]: 0 is out of range (a non-empty "
+            "list of finite numbers, each > 0 and <= 1)");
+  // Block style: the element's own line.
+  EXPECT_EQ(error_of(dwa_with("  candidates:\n    vert_levels:\n      - 0\n      - -1.5\n")),
+            "bad.yaml:21:9: navigator.candidates.vert_levels[1]: -1.5 is out of range (a non-empty "
+            "list of finite numbers, each from -1 to 1)");
+  EXPECT_EQ(error_of(dwa_with("  candidates: {accel_durations: [1, -2]}\n")),
+            "bad.yaml:18:37: navigator.candidates.accel_durations[1]: -2 is out of range (a "
+            "non-empty list of finite numbers, each > 0, in s)");
+  // Not numbers.
+  EXPECT_ERROR_PREFIX(error_of(dwa_with("  candidates: {hor_levels: [0.5, x]}\n")),
+                      "bad.yaml:18:34: navigator.candidates.hor_levels[1]: expected a number, "
+                      "got 'x'");
+  EXPECT_ERROR_PREFIX(error_of(dwa_with("  candidates: {hor_levels: [0.5, .nan]}\n")),
+                      "bad.yaml:18:34: navigator.candidates.hor_levels[1]: .nan is not a finite");
+  EXPECT_ERROR_PREFIX(error_of(dwa_with("  candidates: {hor_levels: [[0.5]]}\n")),
+                      "bad.yaml:18:29: navigator.candidates.hor_levels[0]: expected a number, "
+                      "got a list of 1");
+  EXPECT_ERROR_PREFIX(error_of(dwa_with("  candidates: {hor_levels: 0.5}\n")),
+                      "bad.yaml:18:28: navigator.candidates.hor_levels: expected a list, got "
+                      "'0.5' (a non-empty list of finite numbers");
+}
+
+TEST(ScenarioNumberList, EmptyListIsAnError) {
+  EXPECT_EQ(error_of(dwa_with("  candidates:\n    vert_levels: []\n")),
+            "bad.yaml:19:18: navigator.candidates.vert_levels: the list is empty (a non-empty "
+            "list of finite numbers, each from -1 to 1)");
+  EXPECT_ERROR_PREFIX(error_of(dwa_with("  candidates:\n    hor_levels:\n")),
+                      "bad.yaml:19:5: navigator.candidates.hor_levels: expected a list, got "
+                      "nothing");
 }
 
 // ---- overrides ----------------------------------------------------------------------

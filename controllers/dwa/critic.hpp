@@ -1,0 +1,50 @@
+#pragma once
+// A critic of the paper's evaluation function J (eq. (cost)): one cost term
+// with a name, a weight from the scenario and a raw score over one predicted
+// rollout; J is the sum of weight x score. Shaped after Nav2 DWB's
+// TrajectoryCritic: prepare once per replan (the PlanContext), score each
+// candidate. docs/navigator.md gives every formula beside the paper's.
+#include <string>
+#include <vector>
+
+#include "controllers/dwa/rollout.hpp"
+#include "controllers/target_selection.hpp"
+
+namespace skyherd {
+
+// What every critic may use about the replan, besides the rollout.
+struct PlanContext {
+  TargetMode mode = TargetMode::None;
+  std::vector<int> target;       // target-cluster members, indices into the rollout's sheep
+  Vec3 goal_m = Vec3::Zero();    // the target's goal: the goal, or the main cluster in collection
+  double horizon_s = 0;          // T_pred as rolled out (H dt_pred)
+  double sensing_radius_m = 0;   // R_d
+  double r_safe_m = 0;
+  double sheep_v_max_hor_mps = 0;
+  double nav_v_max_hor_mps = 0;
+  double d0_m = 0;               // navigator to the nearest target member at the start
+};
+
+// Geometry of the target cluster in a rollout.
+Vec3 target_centroid(const PlanContext& ctx, const Rollout& r, int step);
+Vec3 target_mean_velocity_end(const PlanContext& ctx, const Rollout& r);
+double target_radius(const PlanContext& ctx, const Rollout& r, int step, const Vec3& centroid);
+double nearest_target_distance(const PlanContext& ctx, const Rollout& r, int step);
+// The paper's violation cost delta (1 + delta): linear when small, quadratic when large.
+inline double violation_cost(double delta) { return delta * (1.0 + delta); }
+
+class Critic {
+ public:
+  Critic(std::string name, double weight) : name_(std::move(name)), weight_(weight) {}
+  virtual ~Critic() = default;
+  const std::string& name() const { return name_; }
+  double weight() const { return weight_; }
+  // The unweighted score of one candidate's rollout.
+  virtual double score(const PlanContext& ctx, const Rollout& r) const = 0;
+
+ private:
+  std::string name_;
+  double weight_;
+};
+
+}  // namespace skyherd

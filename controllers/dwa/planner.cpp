@@ -1,0 +1,58 @@
+#include "controllers/dwa/planner.hpp"
+
+#include <limits>
+
+#include "controllers/dwa/critics.hpp"
+
+namespace skyherd {
+
+Planner::Planner(const DwaParams& prm, const MotionLimits& nav_limits,
+                 const SheepModel& sheep_model, const RolloutConfig& cfg)
+    : candidates_(generate_candidates(prm.candidates, nav_limits, cfg.dt_pred_s,
+                                      cfg.horizon_steps * cfg.dt_pred_s)),
+      critics_(make_critics(prm.critics)),
+      pool_(prm.threads) {
+  for (int t = 0; t < pool_.size(); ++t) models_.emplace_back(sheep_model, cfg);
+  rollouts_.resize(pool_.size());
+}
+
+CandidateScore Planner::evaluate(const PlanContext& ctx, const Rollout& r) const {
+  CandidateScore s;
+  s.feasible = r.feasible;
+  s.infeasible_reason = r.infeasible_reason;
+  s.nav_p_end_m = r.nav_p_m[r.n_steps];
+  s.nav_v_end_mps = r.nav_v_end_mps;
+  s.target_centroid_end_m = target_centroid(ctx, r, r.n_steps);
+  s.target_v_end_mps = target_mean_velocity_end(ctx, r);
+  s.raw.reserve(critics_.size());
+  double J = 0;
+  for (const auto& c : critics_) {
+    // A critic switched off costs nothing, but is still listed.
+    const double raw = c->weight() != 0 ? c->score(ctx, r) : 0.0;
+    s.raw.push_back(raw);
+    J += c->weight() * raw;
+  }
+  s.J = r.feasible ? J : std::numeric_limits<double>::infinity();
+  return s;
+}
+
+Plan Planner::plan(const PlanContext& ctx, const PredictionStart& start) {
+  Plan p;
+  const int n = static_cast<int>(candidates_.size());
+  p.scores.resize(n);
+  pool_.run(n, [&](int k, int thread) {
+    models_[thread].roll_out(start, candidates_[k], &rollouts_[thread]);
+    p.scores[k] = evaluate(ctx, rollouts_[thread]);
+  });
+  // Least J among the feasible; strict < keeps the lower index on ties.
+  int best = -1;
+  for (int k = 0; k < n; ++k)
+    if (p.scores[k].feasible && (best < 0 || p.scores[k].J < p.scores[best].J)) best = k;
+  p.none_feasible = best < 0;
+  p.chosen = p.none_feasible ? brake_index() : best;
+  models_[0].roll_out(start, candidates_[p.chosen], &rollouts_[0]);
+  p.chosen_path_m = rollouts_[0].nav_p_m;
+  return p;
+}
+
+}  // namespace skyherd

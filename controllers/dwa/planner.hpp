@@ -1,0 +1,57 @@
+#pragma once
+// One replan of the paper's navigator: roll out every candidate on the
+// internal model, score it with every critic, and choose the feasible
+// candidate of least J (ties: the lower index). With no feasible candidate
+// the choice is the brake, and the plan says so.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controllers/dwa/candidates.hpp"
+#include "controllers/dwa/critic.hpp"
+#include "controllers/dwa/rollout.hpp"
+#include "controllers/dwa/worker_pool.hpp"
+#include "core/dwa_params.hpp"
+
+namespace skyherd {
+
+struct CandidateScore {
+  bool feasible = false;
+  std::string infeasible_reason;
+  std::vector<double> raw;  // per critic, in critic order
+  double J = 0;             // sum of weight x raw; +inf when infeasible
+  Vec3 nav_p_end_m = Vec3::Zero();
+  Vec3 nav_v_end_mps = Vec3::Zero();
+  Vec3 target_centroid_end_m = Vec3::Zero();
+  Vec3 target_v_end_mps = Vec3::Zero();
+};
+
+struct Plan {
+  int chosen = 0;            // candidate index
+  bool none_feasible = false;
+  std::vector<CandidateScore> scores;  // per candidate
+  std::vector<Vec3> chosen_path_m;     // navigator positions of the chosen rollout
+};
+
+class Planner {
+ public:
+  Planner(const DwaParams& prm, const MotionLimits& nav_limits, const SheepModel& sheep_model,
+          const RolloutConfig& cfg);
+
+  Plan plan(const PlanContext& ctx, const PredictionStart& start);
+
+  const std::vector<Candidate>& candidates() const { return candidates_; }
+  const std::vector<std::unique_ptr<Critic>>& critics() const { return critics_; }
+  int brake_index() const { return 1; }  // generate_candidates puts it second
+
+ private:
+  CandidateScore evaluate(const PlanContext& ctx, const Rollout& r) const;
+
+  std::vector<Candidate> candidates_;
+  std::vector<std::unique_ptr<Critic>> critics_;
+  WorkerPool pool_;
+  std::vector<InternalModel> models_;  // one per thread
+  std::vector<Rollout> rollouts_;      // one per thread
+};
+
+}  // namespace skyherd

@@ -1,0 +1,22 @@
+// The two safety critics of the paper's section 4.2.5: clearance and altitude.
+#include <algorithm>
+
+#include "controllers/dwa/critics.hpp"
+
+namespace skyherd {
+
+double ClearanceCritic::score(const PlanContext& ctx, const Rollout& r) const {
+  double worst = 0;
+  for (int j = 1; j <= r.n_steps; ++j)
+    worst = std::max(worst, violation_cost(std::max(0.0, 2.0 * ctx.r_safe_m - r.nav_sheep_min_m[j])));
+  return worst;
+}
+
+double AltitudeCritic::score(const PlanContext&, const Rollout& r) const {
+  double worst = 0;
+  for (int j = 1; j <= r.n_steps; ++j)
+    worst = std::max(worst, violation_cost(std::max(0.0, p_.z_min_m - r.min_altitude_m[j])));
+  return worst;
+}
+
+}  // namespace skyherd

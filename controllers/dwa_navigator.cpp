@@ -1,0 +1,183 @@
+#include "controllers/dwa_navigator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "agents/caps.hpp"
+
+namespace skyherd {
+
+namespace {
+
+double prediction_dt(const Scenario& s) {
+  return s.navigator.dwa.prediction_dt_s > 0 ? s.navigator.dwa.prediction_dt_s : s.dt_s;
+}
+
+RolloutConfig rollout_config(const Scenario& s) {
+  RolloutConfig c;
+  c.dt_pred_s = prediction_dt(s);
+  c.horizon_steps = std::max(1, static_cast<int>(std::lround(s.navigator.dwa.horizon_s / c.dt_pred_s)));
+  c.nav_limits = s.navigator.limits;
+  c.r_indiv_m = s.r_indiv_m;
+  c.altitude_floor_m = s.altitude_floor_m;
+  return c;
+}
+
+// The internal model is the world's sheep model; its tracking time constant
+// may not be shorter than its own step (tau >= dt holds for the world's).
+SheepModel internal_sheep_model(const Scenario& s) {
+  SheepModelParams m = s.sheep.model;
+  m.tau_s = std::max(m.tau_s, prediction_dt(s));
+  return SheepModel(m, s.sheep.limits, s.r_safe_m, s.sheep.sensing_radius_m);
+}
+
+TargetSelectionParams selection_params(const DwaClusteringParams& c) {
+  TargetSelectionParams p;
+  p.eps_m = c.eps_m;
+  p.min_pts = c.min_pts;
+  p.separation_threshold_m = c.separation_threshold_m;
+  p.ignore.shape = c.ignore_shape == IgnoreShapeParam::Cylinder ? IgnoreShape::Cylinder
+                   : c.ignore_shape == IgnoreShapeParam::Cone   ? IgnoreShape::Cone
+                                                                : IgnoreShape::None;
+  p.ignore.radius_m = c.ignore_radius_m;
+  p.ignore.half_angle_deg = c.ignore_half_angle_deg;
+  return p;
+}
+
+std::string selection_detail(const TargetSelection& sel) {
+  std::ostringstream o;
+  o << "clusters=" << sel.n_clusters << " sizes=";
+  for (size_t k = 0; k < sel.cluster_sizes.size(); ++k) o << (k ? ";" : "") << sel.cluster_sizes[k];
+  o << " main=" << sel.main_ids.size() << " target=" << sel.target_ids.size();
+  return o.str();
+}
+
+}  // namespace
+
+DwaNavigator::DwaNavigator(const Scenario& s)
+    : prm_(s.navigator.dwa),
+      limits_(s.navigator.limits),
+      dt_s_(s.dt_s),
+      r_safe_m_(s.r_safe_m),
+      sheep_v_max_hor_mps_(s.sheep.limits.v_max_hor_mps),
+      sensing_radius_m_(s.navigator.sensing_radius_m),
+      horizon_s_(rollout_config(s).horizon_steps * prediction_dt(s)),
+      period_steps_(std::max<std::int64_t>(1, std::lround(s.navigator.dwa.period_s / s.dt_s))),
+      selector_(selection_params(s.navigator.dwa.clustering)),
+      planner_(s.navigator.dwa, s.navigator.limits, internal_sheep_model(s), rollout_config(s)) {
+  status_.mode = "search";
+}
+
+PredictionStart DwaNavigator::prediction_start(const NavigatorObservation& obs,
+                                               std::vector<int>* order) const {
+  // Sheep within the prediction radius first (they are stepped), the rest
+  // after (they coast); radius 0 predicts all.
+  const int n = static_cast<int>(obs.sheep_ids.size());
+  order->clear();
+  std::vector<int> coasting;
+  const double r2 = prm_.prediction_radius_m * prm_.prediction_radius_m;
+  for (int k = 0; k < n; ++k) {
+    const bool near = prm_.prediction_radius_m <= 0 || (obs.sheep_p_m[k] - obs.p_m).squaredNorm() <= r2;
+    (near ? *order : coasting).push_back(k);
+  }
+  PredictionStart st;
+  st.n_active = static_cast<int>(order->size());
+  order->insert(order->end(), coasting.begin(), coasting.end());
+  st.nav_p_m = obs.p_m;
+  st.nav_v_mps = obs.v_mps;
+  for (int k : *order) {
+    st.sheep_p_m.push_back(obs.sheep_p_m[k]);
+    st.sheep_v_mps.push_back(obs.sheep_v_mps[k]);
+  }
+  return st;
+}
+
+PlanContext DwaNavigator::plan_context(const NavigatorObservation& obs, const TargetSelection& sel,
+                                       const PredictionStart& start,
+                                       const std::vector<int>& order) const {
+  PlanContext ctx;
+  ctx.mode = sel.mode;
+  ctx.goal_m = sel.target_goal_m;
+  ctx.horizon_s = horizon_s_;
+  ctx.sensing_radius_m = sensing_radius_m_;
+  ctx.r_safe_m = r_safe_m_;
+  ctx.sheep_v_max_hor_mps = sheep_v_max_hor_mps_;
+  ctx.nav_v_max_hor_mps = limits_.v_max_hor_mps;
+  ctx.d0_m = INFINITY;
+  for (int idx = 0; idx < static_cast<int>(order.size()); ++idx) {
+    const int id = obs.sheep_ids[order[idx]];
+    if (std::binary_search(sel.target_ids.begin(), sel.target_ids.end(), id)) {
+      ctx.target.push_back(idx);
+      ctx.d0_m = std::min(ctx.d0_m, (start.sheep_p_m[idx] - obs.p_m).norm());
+    }
+  }
+  return ctx;
+}
+
+// No sheep in view: fly to where they were last seen, on the fastest profile
+// that can still stop there (v = sqrt(2 a d)); hover if none was ever seen.
+Vec3 DwaNavigator::search(const NavigatorObservation& obs) const {
+  Vec3 v_ref = Vec3::Zero();
+  if (seen_any_) {
+    const Vec3 to = last_seen_centroid_m_ - obs.p_m;
+    const double d = to.norm();
+    if (d > 0) v_ref = to / d * std::sqrt(2.0 * limits_.a_max_hor_mps2 * d);
+  }
+  return track_velocity(limits_, v_ref, obs.v_mps, dt_s_);
+}
+
+void DwaNavigator::replan(const NavigatorObservation& obs) {
+  plan_step_ = obs.step;
+  has_plan_ = true;
+  ++status_.replans;
+  const TargetSelection& sel = selector_.update(obs.sheep_ids, obs.sheep_p_m, obs.goal_m);
+  status_.observed_ids = obs.sheep_ids;
+  status_.cluster_of_sheep = sel.labels;
+  status_.mode = target_mode_name(sel.mode);
+  status_.mode_detail = selection_detail(sel);
+  if (sel.mode == TargetMode::None) {
+    status_.mode = "search";
+    status_.predicted_path_m.clear();
+    return;
+  }
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& p : obs.sheep_p_m) c += p;
+  last_seen_centroid_m_ = c / static_cast<double>(obs.sheep_p_m.size());
+  seen_any_ = true;
+
+  std::vector<int> order;
+  const PredictionStart start = prediction_start(obs, &order);
+  const PlanContext ctx = plan_context(obs, sel, start, order);
+  auto plan = std::make_shared<Plan>(planner_.plan(ctx, start));
+  current_ = planner_.candidates()[plan->chosen];
+  status_.predicted_path_m = plan->chosen_path_m;
+  if (plan->none_feasible) ++status_.infeasible_replans;
+  if (!explained_ && prm_.explain_at_s >= 0 && obs.t_s >= prm_.explain_at_s - 0.5 * dt_s_)
+    explain(obs, plan);
+}
+
+void DwaNavigator::explain(const NavigatorObservation& obs, std::shared_ptr<const Plan> plan) {
+  explained_ = true;
+  auto e = std::make_shared<PlanExplanation>();
+  e->step = obs.step;
+  e->t_s = obs.t_s;
+  e->mode = status_.mode;
+  e->mode_detail = status_.mode_detail;
+  for (const auto& c : planner_.critics()) {
+    e->critic_names.push_back(c->name());
+    e->critic_weights.push_back(c->weight());
+  }
+  e->candidates = planner_.candidates();
+  e->plan = std::move(plan);
+  status_.explanation = e;
+}
+
+Vec3 DwaNavigator::act(const NavigatorObservation& obs) {
+  if (!has_plan_ || obs.step - plan_step_ >= period_steps_) replan(obs);
+  if (status_.mode == "search") return search(obs);
+  const double t_since = static_cast<double>(obs.step - plan_step_) * dt_s_;
+  return candidate_acceleration(current_, t_since, obs.v_mps, limits_, dt_s_);
+}
+
+}  // namespace skyherd
