@@ -3,7 +3,8 @@ find_package(CLI11 REQUIRED)
 
 # Everything but main(): linked by the CLI, the tests and the benchmarks.
 add_library(skyherd_app_lib STATIC
-  simulation.cpp runner.cpp run_dir.cpp trajectory_writer.cpp event_log.cpp safety_stats.cpp)
+  simulation.cpp runner.cpp run_dir.cpp trajectory_writer.cpp event_log.cpp safety_stats.cpp
+  navigator_log.cpp)
 target_link_libraries(skyherd_app_lib PUBLIC
   skyherd_controllers skyherd_engine skyherd_scenarios skyherd_agents skyherd_core
   nlohmann_json::nlohmann_json)

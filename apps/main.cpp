@@ -9,6 +9,7 @@
 
 #include "apps/runner.hpp"
 #include "core/errors.hpp"
+#include "core/number_format.hpp"
 #include "scenarios/scenario_io.hpp"
 
 namespace {
@@ -18,12 +19,14 @@ struct RunArgs {
   std::string out;
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;
+  std::optional<double> explain_at;
   bool quiet = false;
 };
 
 int do_run(const RunArgs& args) {
   std::vector<std::string> overrides = args.sets;
   if (args.seed) overrides.push_back("seed=" + std::to_string(*args.seed));
+  if (args.explain_at) overrides.push_back("navigator.explain_at=" + skyherd::format_number(*args.explain_at));
   const skyherd::Scenario s = skyherd::load_scenario(args.scenario, overrides);
   skyherd::RunOptions opt;
   opt.out_dir = args.out;
@@ -53,6 +56,10 @@ int main(int argc, char** argv) {
                   "Override a scenario key: --set key.path=value (YAML value, e.g. sheep.count=30 "
                   "or goal.position=[0,-50,30]); repeatable, checked like the file")
       ->take_all();
+  run->add_option("--explain-at", run_args.explain_at,
+                  "Write explain.json for the dwa navigator's first replan at or after T seconds: "
+                  "every candidate's schedule, end state and each critic's raw and weighted score "
+                  "(same as --set navigator.explain_at=T)");
   run->add_flag("-q,--quiet", run_args.quiet, "No progress line on stderr");
 
   CLI11_PARSE(app, argc, argv);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/event_log.hpp"
+#include "apps/navigator_log.hpp"
 #include "apps/run_dir.hpp"
 #include "apps/safety_stats.hpp"
 #include "apps/simulation.hpp"
@@ -69,6 +70,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   SafetyStats safety;
   ContactLog contacts;
   NavigatorEffort effort;
+  NavigatorLog nav_log;
   Simulation sim(s);
   Progress progress(opt.progress, s.max_steps());
   RunSummary out;
@@ -81,6 +83,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
     contacts.observe(st.step, sim.contacts());
     safety.observe(s, st, a);
     const NavigatorStatus& status = sim.navigator().status();
+    nav_log.observe(st.step, sim.time_s(), status);
     if (status.mode != last_mode) {
       events.add({st.step, "mode_change", -1, -1, -1, 0, last_mode + "->" + status.mode +
                                                           (status.mode_detail.empty() ? "" : " " + status.mode_detail)});
@@ -110,6 +113,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   events.add_contacts(contacts.events());
   traj.close();
   events.write_csv(dir.file("events.csv"), s.dt_s);
+  nav_log.write(dir.file("clusters.csv"), dir.file("predicted_paths.csv"));
+  const NavigatorStatus& final_status = sim.navigator().status();
+  if (final_status.explanation)
+    write_explanation_json(dir.file("explain.json"), *final_status.explanation);
 
   int pair_events = 0, ground_events = 0;
   for (const ContactEvent& c : contacts.events()) (c.b == kGround ? ground_events : pair_events)++;
@@ -129,6 +136,8 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   j["sheep_contact_events"] = pair_events;
   j["ground_contact_events"] = ground_events;
   j["cap_violations"] = safety.cap_violations;
+  j["navigator_replans"] = final_status.replans;
+  j["navigator_infeasible_replans"] = final_status.infeasible_replans;
   j["navigator_path_length_m"] = effort.path_m;
   j["navigator_control_effort_m2ps3"] = effort.effort_m2ps3;
   j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

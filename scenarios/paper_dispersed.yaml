@@ -10,7 +10,7 @@ duration: 200           # simulated time limit [s]
 
 goal:
   position: [0, -100, 40]   # centre of the goal region [m]
-  radius: 5                 # goal radius epsilon [m]
+  radius: 10                # goal radius epsilon [m]
   stop_when_all_in: true    # stop once every sheep is within the radius
 
 bodies:
@@ -30,10 +30,10 @@ sheep:
     a_max_up: 1.5           # upward acceleration cap [m/s^2]
     a_max_down: 1.5         # downward acceleration cap [m/s^2]
   model:
-    w_coh: 0.1              # cohesion weight [1/s]
-    w_sep: 0.7              # separation weight [m^3/s]
+    w_coh: 0.3              # cohesion weight [1/s]
+    w_sep: 2.0              # separation weight [m^3/s]
     w_ali: 0.9              # alignment weight [-]
-    w_esc: 30.0             # evasion weight [m^3/s]
+    w_esc: 20.0             # evasion weight [m^3/s]
     w_v: 0.05               # virtual resting neighbours in the alignment mean [-]
     delta: 0.5              # smoothing of the inflated distance [m]
     tau: 0.06               # velocity-tracking time constant, >= dt [s]
@@ -47,7 +47,7 @@ sheep:
       - {center: [30, -15, 40], spread: 2.5}
 
 navigator:
-  type: strombom            # idle | strombom | dwa
+  type: dwa                 # idle | strombom | dwa
   start: [0, 30, 35]        # initial position [m]
   sensing_radius: 60        # R_d [m]
   tau: 0.06                 # velocity-tracking time constant, >= dt [s]

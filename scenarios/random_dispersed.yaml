@@ -1,0 +1,117 @@
+# The paper's kind of setting with a random layout: 14 sheep drones in four
+# separate clusters whose centres and spreads are drawn from the seed.
+# docs/results.md runs it over 20 seeds.
+# Units: lengths and positions in m (x, y horizontal, z up; the ground is
+# z = 0), speeds in m/s, accelerations in m/s^2, times in s.
+# Every key is written out; docs/scenario_format.md describes each one.
+
+seed: 1                 # seed of every random stream of the run (placement, noise)
+dt: 0.06                # integration time step [s]
+duration: 200           # simulated time limit [s]
+
+goal:
+  position: [0, -100, 40]   # centre of the goal region [m]
+  radius: 10                # goal radius epsilon [m]
+  stop_when_all_in: true    # stop once every sheep is within the radius
+
+bodies:
+  r_indiv: 0.25             # body radius of every drone [m]
+  r_safe: 0.75              # inflated safety radius, > r_indiv [m]
+  altitude_floor: 1.0       # hard altitude floor [m]
+  contact_response: none    # none (contacts detected only) | bounce (physical)
+
+sheep:
+  count: 14                 # N
+  sensing_radius: 10        # R_s [m]
+  limits:
+    v_max_hor: 3.0          # horizontal speed cap [m/s]
+    v_max_up: 2.0           # climb speed cap [m/s]
+    v_max_down: 1.5         # descent speed cap [m/s]
+    a_max_hor: 2.0          # horizontal acceleration cap [m/s^2]
+    a_max_up: 1.5           # upward acceleration cap [m/s^2]
+    a_max_down: 1.5         # downward acceleration cap [m/s^2]
+  model:
+    w_coh: 0.3              # cohesion weight [1/s]
+    w_sep: 2.0              # separation weight [m^3/s]
+    w_ali: 0.9              # alignment weight [-]
+    w_esc: 20.0             # evasion weight [m^3/s]
+    w_v: 0.05               # virtual resting neighbours in the alignment mean [-]
+    delta: 0.5              # smoothing of the inflated distance [m]
+    tau: 0.06               # velocity-tracking time constant, >= dt [s]
+  placement:
+    type: random_clusters   # explicit | clusters | random_clusters
+    min_spacing: 2.0        # sheep centres at least this far apart [m]
+    random:                 # the paper's kind of layout, drawn from the seed
+      n_clusters: 4
+      region_min: [-35, -25, 20]   # box the cluster centres are drawn from [m]
+      region_max: [35, 35, 45]
+      spread_min: 2.0       # cluster ball radius drawn in [spread_min, spread_max] [m]
+      spread_max: 3.5
+      min_center_gap: 25    # centres at least this far apart [m]
+
+navigator:
+  type: dwa                 # idle | strombom | dwa
+  start: [0, 30, 35]        # initial position [m]
+  sensing_radius: 60        # R_d [m]
+  tau: 0.06                 # velocity-tracking time constant, >= dt [s]
+  limits:
+    v_max_hor: 6.0          # horizontal speed cap [m/s]
+    v_max_up: 3.0           # climb speed cap [m/s]
+    v_max_down: 2.0         # descent speed cap [m/s]
+    a_max_hor: 3.0          # horizontal acceleration cap [m/s^2]
+    a_max_up: 2.0           # upward acceleration cap [m/s^2]
+    a_max_down: 2.0         # downward acceleration cap [m/s^2]
+  strombom:                 # Strombom et al. 2014 collect/drive heuristic, in 3D
+    r_a: 2.0                # agent interaction distance r_a [m]
+    drive_factor: 1.0       # drive point r_a * drive_factor * sqrt(N) behind the centre of mass [-]
+    collect_exponent: 0.6667    # collect when the farthest sheep is beyond r_a * N^collect_exponent [-]
+    collect_offset_factor: 1.0  # collect point r_a * this behind the straggler [-]
+    hold_factor: 3.0        # hold still within hold_factor * r_a of a sheep [-]
+    tracking_gain: 0.5      # v_ref = tracking_gain * (target - p), capped [1/s]
+  # The paper's navigator (navigator.type: dwa), section 4.
+  period: 0.3               # replanning and clustering period T_period, >= dt [s]
+  horizon: 2.0              # prediction horizon T_pred, >= period [s]
+  prediction_dt: 0.06       # step of the internal prediction model, <= horizon (default: dt) [s]
+  prediction_radius: 0      # predict sheep within this of the navigator, the others coast; 0: all [m]
+  threads: 1                # threads for the candidate rollouts
+  explain_at: -1            # write explain.json at the first replan at or after this time; < 0: never [s]
+  clustering:               # target selection by DBSCAN (docs/clustering.md)
+    eps: 5.0                # DBSCAN neighbourhood radius [m]
+    min_pts: 1              # DBSCAN core size, the point itself counted
+    separation_threshold: 10.0  # collect only clusters farther than this [m]
+    ignore_shape: cylinder  # none | cylinder | cone: clusters on the way to the goal left alone
+    ignore_radius: 10.0     # radius of the ignore cylinder [m]
+    ignore_half_angle: 20   # half-angle of the ignore cone, < 90 [deg]
+  candidates:
+    n_headings: 12          # horizontal headings over 360 deg
+    hor_levels: [0.5, 1.0]   # horizontal magnitudes in (0, 1], fractions of a_max_hor [-]
+    vert_levels: [-1, 0, 1]  # vertical levels in [-1, 1]: < 0 of a_max_down, > 0 of a_max_up [-]
+    accel_durations: [0.3, 2.0]  # lengths of the accelerating segment [s]
+  critics:                  # the six terms of J; a weight of 0 switches a critic off
+    velocity:
+      weight: 1.0           # weight of the velocity critic [-]
+      phi_max: 60           # gamma falls to 0 at this heading deviation [deg]
+      d_eta: 20             # eta = min(1, distance to goal / d_eta) [m]
+    position:
+      weight: 1.0           # weight of the position critic [-]
+      d_near: 10            # g_far = 0 below this initial distance [m]
+      d_far: 25             # g_far = 1 above it, > d_near [m]
+      standoff: 6           # d_s: preferred distance behind the cluster [m]
+      sigma: 4              # width of the standoff band [m]
+      kappa: 2              # sharpness of "behind" [-]
+    observation:
+      weight: 1.0           # weight of the observation critic [-]
+      beta: 10              # keep the nearest sheep within R_d - beta [m]
+    split:
+      weight: 1.0           # weight of the split critic [-]
+      sigma_w: 5            # w_i = exp(-(d / sigma_w)^2) [m]
+      kappa_b: 2            # b_i = max(0, cos)^kappa_b [-]
+      d_xi: 10              # xi_i = min(1, distance to goal / d_xi) [m]
+    clearance:
+      weight: 1.0           # weight of the clearance critic: navigator-sheep distance below 2 r_safe [-]
+    altitude:
+      weight: 1.0           # weight of the altitude critic [-]
+      z_min: 5              # soft altitude threshold (the hard floor is bodies.altitude_floor) [m]
+
+output:
+  record_every: 1           # write every k-th step to trajectory.csv
