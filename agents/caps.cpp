@@ -7,10 +7,14 @@ namespace skyherd {
 
 namespace {
 
+// sqrt(x^2 + y^2) without std::hypot's overflow care: speeds and
+// accelerations are far from 1e154, and std::hypot cost a quarter of a run.
+inline double norm2(double x, double y) { return std::sqrt(x * x + y * y); }
+
 // Scales the horizontal part of x to norm at most max_hor and clamps z.
 Vec3 saturate(const Vec3& x, double max_hor, double max_up, double max_down) {
   Vec3 out = x;
-  const double hor = std::hypot(x.x(), x.y());
+  const double hor = norm2(x.x(), x.y());
   if (hor > max_hor) {
     const double s = max_hor / hor;
     out.x() *= s;
@@ -21,7 +25,7 @@ Vec3 saturate(const Vec3& x, double max_hor, double max_up, double max_down) {
 }
 
 bool within(const Vec3& x, double max_hor, double max_up, double max_down, double tol) {
-  return std::hypot(x.x(), x.y()) <= max_hor + tol && x.z() <= max_up + tol &&
+  return norm2(x.x(), x.y()) <= max_hor + tol && x.z() <= max_up + tol &&
          x.z() >= -max_down - tol;
 }
 
@@ -36,7 +40,9 @@ Vec3 saturate_acceleration(const MotionLimits& lim, const Vec3& a) {
 }
 
 Vec3 track_velocity(const MotionLimits& lim, const Vec3& v_ref, const Vec3& v, double tau_s) {
-  return saturate_acceleration(lim, (saturate_velocity(lim, v_ref) - v) / tau_s);
+  // Multiplying by 1/tau rather than dividing three times: same law, a third
+  // of the divisions in the hottest loop of the navigator's rollouts.
+  return saturate_acceleration(lim, (saturate_velocity(lim, v_ref) - v) * (1.0 / tau_s));
 }
 
 bool velocity_within_caps(const MotionLimits& lim, const Vec3& v, double tol) {

@@ -43,7 +43,8 @@ double smoothed_inflated_distance(double d_m, double r_safe_m, double delta_m);
 inline Vec3 repulsion(const Vec3& r, double d_m, double r_safe_m, double delta_m) {
   const double h = d_m - 2.0 * r_safe_m;
   const double hp = h > 0 ? h : 0.0;
-  return r / (d_m * (hp * hp + delta_m * delta_m));
+  // One division, not three: this runs for every pair of every predicted step.
+  return r * (1.0 / (d_m * (hp * hp + delta_m * delta_m)));
 }
 
 // Terms of sheep i from its observation: the indices of the sheep it sees

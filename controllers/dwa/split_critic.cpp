@@ -11,12 +11,14 @@ double SplitCritic::step_cost(const PlanContext& ctx, const Rollout& r, int step
   for (int i : ctx.target) {
     const Vec3& p = r.sheep(step, i);
     const Vec3 to_nav = nav - p, to_goal = ctx.goal_m - p;
+    // b: only in front of the sheep (between it and its goal) counts; a
+    // navigator behind it adds exactly nothing, so skip the rest.
+    const double front = to_nav.dot(to_goal);
+    if (front <= 0) continue;
     const double d = to_nav.norm(), dg = to_goal.norm();
-    // w: close passes matter; b: only in front of the sheep (between it and
-    // its goal); xi: sheep already at the goal no longer matter.
+    const double b = std::pow(front / (d * dg), p_.kappa_b);
+    // w: close passes matter; xi: sheep already at the goal no longer matter.
     const double w = std::exp(-(d * d) / (p_.sigma_w_m * p_.sigma_w_m));
-    const double cos_front = d > 0 && dg > 0 ? to_nav.dot(to_goal) / (d * dg) : 0.0;
-    const double b = std::pow(std::max(0.0, cos_front), p_.kappa_b);
     const double xi = std::min(1.0, dg / p_.d_xi_m);
     sum += w * b * xi;
   }
