@@ -8,7 +8,7 @@ PKGS=(
   libbullet-dev libeigen3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
-  libosmesa6-dev libpng-dev ffmpeg gnuplot-nox
+  libosmesa6-dev libpng-dev ffmpeg gnuplot-nox python3
 )
 
 missing=()
