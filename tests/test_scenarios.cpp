@@ -85,7 +85,7 @@ std::string dwa_with(const std::string& extra) {
 
 std::string cluster_yaml(int count, const std::string& clusters, const std::string& seed = "7") {
   return "seed: " + seed +
-         "\ndt: 0.06\nduration: 10\ngoal: {position: [0, -100, 40], radius: 5}\n"
+         "\ndt: 0.06\nduration: 10\ngoal: {position: [0, -100, 40], radius: 10}\n"
          "sheep:\n  count: " +
          std::to_string(count) + "\n  placement:\n    type: clusters\n    clusters: " + clusters +
          "\nnavigator: {type: idle, start: [0, 300, 30]}\n";
@@ -93,7 +93,7 @@ std::string cluster_yaml(int count, const std::string& clusters, const std::stri
 
 std::string random_yaml(const std::string& seed, const std::string& random) {
   return "seed: " + seed +
-         "\ndt: 0.06\nduration: 10\ngoal: {position: [0, -100, 40], radius: 5}\n"
+         "\ndt: 0.06\nduration: 10\ngoal: {position: [0, -100, 40], radius: 10}\n"
          "sheep:\n  count: 20\n  placement:\n    type: random_clusters\n    random: " +
          random + "\nnavigator: {type: idle, start: [0, 300, 30]}\n";
 }
@@ -236,7 +236,7 @@ TEST(ScenarioLoad, DefaultsApplied) {
   EXPECT_EQ(s.sheep.sensing_radius_m, 10);
   EXPECT_EQ(s.sheep.limits.v_max_hor_mps, 3.0);
   EXPECT_EQ(s.sheep.limits.a_max_down_mps2, 1.5);
-  EXPECT_EQ(s.sheep.model.w_esc, 30.0);
+  EXPECT_EQ(s.sheep.model.w_esc, 20.0);
   EXPECT_EQ(s.sheep.model.delta_m, 0.5);
   EXPECT_EQ(s.sheep.placement.min_spacing_m, 2.0);
   EXPECT_EQ(s.navigator.sensing_radius_m, 60);
@@ -326,11 +326,11 @@ TEST(ScenarioLoad, PaperFileLoads) {
   EXPECT_EQ(s.duration_s, 200);
   EXPECT_EQ(s.max_steps(), 3333);
   expect_same_vec(s.goal_m, Vec3(0, -100, 40), "goal");
-  EXPECT_EQ(s.goal_radius_m, 5);
+  EXPECT_EQ(s.goal_radius_m, 10);
   EXPECT_EQ(s.sheep.count, 14);
   EXPECT_EQ(s.sheep.placement.type, PlacementType::Clusters);
   EXPECT_EQ(s.sheep.placement.clusters.size(), 4u);
-  EXPECT_EQ(s.navigator.type, NavigatorType::Strombom);
+  EXPECT_EQ(s.navigator.type, NavigatorType::Dwa);  // the paper's navigator by default
   const std::vector<Vec3> p = initial_sheep_positions(s);
   ASSERT_EQ(p.size(), 14u);
   for (const Vec3& q : p) EXPECT_GT(q.z(), 10);  // well above the ground
@@ -355,11 +355,11 @@ TEST(ScenarioLoad, PaperFileWritesEveryKey) {
 // required keys gives the same scenario.
 TEST(ScenarioLoad, PaperFileValuesAreTheDefaults) {
   const std::string required =
-      "seed: 1\ndt: 0.06\nduration: 200\ngoal: {position: [0, -100, 40], radius: 5}\n"
+      "seed: 1\ndt: 0.06\nduration: 200\ngoal: {position: [0, -100, 40], radius: 10}\n"
       "sheep:\n  count: 14\n  placement:\n    type: clusters\n    clusters:\n"
       "      - {center: [-30, 10, 30], spread: 3}\n      - {center: [25, 30, 35], spread: 3}\n"
       "      - {center: [5, -20, 25], spread: 2.5}\n      - {center: [30, -15, 40], spread: 2.5}\n"
-      "navigator: {type: strombom, start: [0, 30, 35]}\n";
+      "navigator: {type: dwa, start: [0, 30, 35]}\n";
   expect_same(load_scenario(kPaperFile), parse_scenario(required, "required.yaml"));
 }
 
