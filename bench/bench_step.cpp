@@ -14,8 +14,11 @@ namespace skyherd {
 namespace {
 
 Scenario lattice_scenario(int n) {
+  // Loaded as shipped, then given N sheep on the lattice (plain data): the
+  // shipped cluster placement cannot hold thousands of sheep.
   Scenario s = load_scenario(std::string(SKYHERD_SOURCE_DIR) + "/scenarios/paper_dispersed.yaml",
-                             {"navigator.type=strombom", "sheep.count=" + std::to_string(n)});
+                             {"navigator.type=strombom"});
+  s.sheep.count = n;
   const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
   const double spacing_m = 3.0;
   s.sheep.placement.type = PlacementType::Explicit;
