@@ -1,0 +1,139 @@
+// One replan of the paper's navigator (DwaNavigator::act at a replan step:
+// DBSCAN clustering and target selection, every candidate's rollout on the
+// internal model, every critic) against the number of observed sheep.
+//
+// Layout: the paper scenario's parameters (146 candidates, 33 prediction
+// steps of 0.06 s); the sheep in 4 clusters, each the lattice points at 3 m
+// spacing (about the sheep model's equilibrium spacing) nearest to its centre,
+// the centres on a 25 m square at 30 m altitude; the navigator 8 m behind
+// (away from the goal) the edge of one cluster, at rest. Every call is a
+// replan (the step advances by one period each time).
+//
+// Args: {observed sheep N, navigator.threads}. Wall time (UseRealTime), ms.
+// Counters: clusters and mode (1 = collection) the selection sees, the
+// farthest sheep from the navigator (compare R_d = 60 m), the smallest gap
+// between the nearest members of two clusters (DBSCAN eps = 5 m).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "controllers/dwa_navigator.hpp"
+#include "controllers/target_selection.hpp"
+#include "scenarios/scenario_io.hpp"
+
+namespace skyherd {
+namespace {
+
+const std::string kPaper = std::string(SKYHERD_SOURCE_DIR) + "/scenarios/paper_dispersed.yaml";
+
+// The m points of a cubic lattice of spacing `spacing` nearest to its centre
+// (ties by lattice order), centred on `centre`.
+std::vector<Vec3> lattice_blob(int m, double spacing, const Vec3& centre) {
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(m)))) + 1;
+  const double mid = 0.5 * (side - 1);
+  std::vector<Vec3> pts;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j)
+      for (int k = 0; k < side; ++k) pts.emplace_back(i - mid, j - mid, k - mid);
+  std::stable_sort(pts.begin(), pts.end(),
+                   [](const Vec3& a, const Vec3& b) { return a.squaredNorm() < b.squaredNorm(); });
+  pts.resize(m);
+  for (Vec3& p : pts) p = centre + spacing * p;
+  return pts;
+}
+
+struct Layout {
+  std::vector<std::vector<Vec3>> clusters;
+  std::vector<Vec3> sheep;
+  Vec3 nav = Vec3::Zero();
+};
+
+Layout make_layout(int n, const Vec3& goal) {
+  const Vec3 centres[4] = {Vec3(12.5, 12.5, 30), Vec3(-12.5, 12.5, 30), Vec3(12.5, -12.5, 30),
+                           Vec3(-12.5, -12.5, 30)};
+  Layout l;
+  for (int c = 0; c < 4; ++c) {
+    const int m = n / 4 + (c < n % 4 ? 1 : 0);
+    l.clusters.push_back(lattice_blob(m, 3.0, centres[c]));
+    l.sheep.insert(l.sheep.end(), l.clusters.back().begin(), l.clusters.back().end());
+  }
+  // Behind cluster 0: from its centroid away from the goal, 8 m past its edge.
+  const auto& c0 = l.clusters[0];
+  Vec3 cen = Vec3::Zero();
+  for (const Vec3& p : c0) cen += p;
+  cen /= static_cast<double>(c0.size());
+  double rho = 0;
+  for (const Vec3& p : c0) rho = std::max(rho, (p - cen).norm());
+  const Vec3 u = (goal - cen).normalized();
+  l.nav = cen - (rho + 8.0) * u;
+  return l;
+}
+
+double min_cluster_gap(const Layout& l) {
+  double g = std::numeric_limits<double>::infinity();
+  for (size_t a = 0; a < l.clusters.size(); ++a)
+    for (size_t b = a + 1; b < l.clusters.size(); ++b)
+      for (const Vec3& p : l.clusters[a])
+        for (const Vec3& q : l.clusters[b]) g = std::min(g, (p - q).norm());
+  return g;
+}
+
+void BM_DwaReplan(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const Scenario s = load_scenario(kPaper, {"navigator.type=dwa", "navigator.threads=" + std::to_string(threads)});
+  const Layout l = make_layout(n, s.goal_m);
+
+  NavigatorObservation obs;
+  obs.p_m = l.nav;
+  obs.v_mps = Vec3::Zero();
+  obs.goal_m = s.goal_m;
+  obs.goal_radius_m = s.goal_radius_m;
+  for (int i = 0; i < n; ++i) obs.sheep_ids.push_back(i);
+  obs.sheep_p_m = l.sheep;
+  obs.sheep_v_mps.assign(n, Vec3::Zero());
+
+  double far = 0;
+  for (const Vec3& p : l.sheep) far = std::max(far, (p - l.nav).norm());
+  TargetSelectionParams tp;
+  tp.eps_m = s.navigator.dwa.clustering.eps_m;
+  tp.min_pts = s.navigator.dwa.clustering.min_pts;
+  tp.separation_threshold_m = s.navigator.dwa.clustering.separation_threshold_m;
+  tp.ignore.shape = IgnoreShape::Cylinder;
+  tp.ignore.radius_m = s.navigator.dwa.clustering.ignore_radius_m;
+  const TargetSelection sel = select_target(tp, obs.sheep_ids, obs.sheep_p_m, s.goal_m);
+
+  DwaNavigator nav(s);
+  const std::int64_t period = std::max<std::int64_t>(1, std::lround(s.navigator.dwa.period_s / s.dt_s));
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    obs.step = k * period;
+    obs.t_s = static_cast<double>(obs.step) * s.dt_s;
+    benchmark::DoNotOptimize(nav.act(obs));
+    ++k;
+  }
+  if (nav.status().replans != k) state.SkipWithError("not every call replanned");
+  state.counters["candidates"] = static_cast<double>(nav.planner().candidates().size());
+  state.counters["clusters"] = sel.n_clusters;
+  state.counters["collection"] = sel.mode == TargetMode::Collection ? 1 : 0;
+  state.counters["far_m"] = far;
+  state.counters["gap_m"] = min_cluster_gap(l);
+}
+
+BENCHMARK(BM_DwaReplan)
+    ->ArgNames({"N", "threads"})
+    ->Args({14, 1})
+    ->Args({50, 1})
+    ->Args({200, 1})
+    ->Args({1000, 1})
+    ->Args({14, 2})
+    ->Args({200, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace skyherd
