@@ -58,13 +58,22 @@ SheepTerms sheep_terms(const SheepModelParams& m, double r_safe_m, const SheepPo
   return t;
 }
 
-Vec3 reference_velocity(const SheepModelParams& m, const SheepTerms& t) {
+Vec3 reference_velocity(const SheepModelParams& m, const SheepTerms& t, bool alignment) {
+  if (!alignment) return m.w_coh * t.coh + m.w_sep * t.sep + m.w_esc * t.esc;
   return m.w_coh * t.coh + m.w_sep * t.sep + m.w_ali * t.ali + m.w_esc * t.esc;
 }
 
 SheepModel::SheepModel(const SheepModelParams& params, const MotionLimits& limits,
-                       double r_safe_m, double sensing_radius_m)
-    : params_(params), limits_(limits), r_safe_m_(r_safe_m), sensing_radius_m_(sensing_radius_m) {}
+                       double r_safe_m, double sensing_radius_m, bool alignment)
+    : params_(params),
+      alignment_(alignment),
+      limits_(limits),
+      r_safe_m_(r_safe_m),
+      sensing_radius_m_(sensing_radius_m) {}
+
+std::unique_ptr<SheepBehaviour> SheepModel::clone() const {
+  return std::make_unique<SheepModel>(*this);
+}
 
 void SheepModel::prepare(const SheepPopulation& pop) {
   use_grid_ = pop.n > kGridThreshold;
@@ -89,7 +98,8 @@ void SheepModel::observe(const SheepPopulation& pop, int i, std::vector<int>* se
 }
 
 Vec3 SheepModel::finish(const SheepPopulation& pop, int i, const SheepTerms& t) const {
-  return track_velocity(limits_, reference_velocity(params_, t), pop.v_mps[i], params_.tau_s);
+  return track_velocity(limits_, reference_velocity(params_, t, alignment_), pop.v_mps[i],
+                        params_.tau_s);
 }
 
 void SheepModel::accelerations(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m) {

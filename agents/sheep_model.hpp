@@ -2,28 +2,18 @@
 // The paper's reference-velocity sheep model (section 3), as pure functions
 // over plain data: the world's step and the navigator's internal model both
 // call SheepModel::accelerations, so there is one implementation of it.
+// Without its alignment term (alignment = false) it is the position-only
+// class the paper's section 3 discusses: the same maths, one term fewer.
+#include <memory>
 #include <vector>
 
+#include "agents/sheep_behaviour.hpp"
 #include "core/limits.hpp"
 #include "core/scenario.hpp"
 #include "core/spatial_grid.hpp"
 #include "core/vec.hpp"
 
 namespace skyherd {
-
-// The agents one sheep-model evaluation sees: sheep 0..n-1 and, when
-// navigator_p_m is not null, the navigator. Accelerations are computed for
-// the first n_active sheep (n_active < 0: all); the others are only seen (the
-// navigator's internal model lets far sheep coast).
-struct SheepPopulation {
-  const Vec3* p_m = nullptr;
-  const Vec3* v_mps = nullptr;
-  int n = 0;
-  const Vec3* navigator_p_m = nullptr;
-  int n_active = -1;
-
-  int active() const { return n_active < 0 ? n : n_active; }
-};
 
 // The four interaction terms of eq. (vsref), unweighted.
 struct SheepTerms {
@@ -52,13 +42,20 @@ inline Vec3 repulsion(const Vec3& r, double d_m, double r_safe_m, double delta_m
 SheepTerms sheep_terms(const SheepModelParams& m, double r_safe_m, const SheepPopulation& pop,
                        int i, const std::vector<int>& seen_sheep, bool sees_navigator);
 
-// v_ref = w_coh v_coh + w_sep v_sep + w_ali v_ali + w_esc v_esc.
-Vec3 reference_velocity(const SheepModelParams& m, const SheepTerms& t);
+// v_ref = w_coh v_coh + w_sep v_sep + w_ali v_ali + w_esc v_esc; without
+// the w_ali term when alignment is false (position-only).
+Vec3 reference_velocity(const SheepModelParams& m, const SheepTerms& t, bool alignment = true);
 
-class SheepModel {
+class SheepModel : public SheepBehaviour {
  public:
+  // alignment = false: the position-only model (no v_ali term).
   SheepModel(const SheepModelParams& params, const MotionLimits& limits, double r_safe_m,
-             double sensing_radius_m);
+             double sensing_radius_m, bool alignment = true);
+
+  std::unique_ptr<SheepBehaviour> clone() const override;
+  SheepModelType type() const override {
+    return alignment_ ? SheepModelType::ReferenceVelocity : SheepModelType::PositionOnly;
+  }
 
   // Observation of sheep i (eq. (obs)): the sheep within R_s, in a fixed
   // order, and whether the navigator is within R_s. Valid after prepare().
@@ -73,13 +70,16 @@ class SheepModel {
   // smallest centre distance between two sheep that see each other (at least
   // one active), +inf if none. Not thread-safe (scratch buffers): one model
   // per thread.
-  void accelerations(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m = nullptr);
+  void accelerations(const SheepPopulation& pop, Vec3* a_out,
+                     double* min_pair_m = nullptr) override;
 
   const SheepModelParams& params() const { return params_; }
   const MotionLimits& limits() const { return limits_; }
+  bool alignment() const { return alignment_; }
 
  private:
   SheepModelParams params_;
+  bool alignment_ = true;
   MotionLimits limits_;
   double r_safe_m_;
   double sensing_radius_m_;

@@ -3,10 +3,10 @@ find_package(CLI11 REQUIRED)
 
 # Everything but main(): linked by the CLI, the tests and the benchmarks.
 add_library(skyherd_app_lib STATIC
-  simulation.cpp runner.cpp run_dir.cpp trajectory_writer.cpp event_log.cpp safety_stats.cpp
-  navigator_log.cpp)
+  simulation.cpp runner.cpp run_dir.cpp trajectory_writer.cpp event_log.cpp
+  navigator_log.cpp batch.cpp batch_report.cpp batch_command.cpp merge.cpp audit_command.cpp)
 target_link_libraries(skyherd_app_lib PUBLIC
-  skyherd_controllers skyherd_engine skyherd_scenarios skyherd_agents skyherd_core
+  skyherd_audit skyherd_controllers skyherd_engine skyherd_scenarios skyherd_agents skyherd_core
   nlohmann_json::nlohmann_json)
 
 add_executable(skyherd main.cpp)

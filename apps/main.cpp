@@ -4,9 +4,11 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <optional>
 
+#include "apps/audit_command.hpp"
 #include "apps/runner.hpp"
 #include "core/errors.hpp"
 #include "core/number_format.hpp"
@@ -62,7 +64,11 @@ int main(int argc, char** argv) {
                   "(same as --set navigator.explain_at=T)");
   run->add_flag("-q,--quiet", run_args.quiet, "No progress line on stderr");
 
+  std::function<int()> audit_action;
+  skyherd::add_audit_command(app, &audit_action);
+
   CLI11_PARSE(app, argc, argv);
+  if (audit_action) return audit_action();  // prints its own errors, never throws
   try {
     if (*run) return do_run(run_args);
   } catch (const skyherd::InputError& e) {

@@ -8,9 +8,10 @@
 #include "apps/event_log.hpp"
 #include "apps/navigator_log.hpp"
 #include "apps/run_dir.hpp"
-#include "apps/safety_stats.hpp"
 #include "apps/simulation.hpp"
 #include "apps/trajectory_writer.hpp"
+#include "audit/audit_file.hpp"
+#include "audit/auditor.hpp"
 #include "scenarios/scenario_io.hpp"
 
 namespace skyherd {
@@ -67,7 +68,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   write_text(dir.file("scenario.yaml"), to_yaml(s));
   TrajectoryWriter traj(dir.file("trajectory.csv"));
   EventLog events;
-  SafetyStats safety;
+  Auditor audit(audit_config_for(s));  // the same checks as `skyherd audit` on trajectory.csv
   ContactLog contacts;
   NavigatorEffort effort;
   NavigatorLog nav_log;
@@ -81,7 +82,6 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
     const WorldState& st = sim.state();
     const std::vector<Vec3>& a = sim.compute_accelerations();
     contacts.observe(st.step, sim.contacts());
-    safety.observe(s, st, a);
     const NavigatorStatus& status = sim.navigator().status();
     nav_log.observe(st.step, sim.time_s(), status);
     if (status.mode != last_mode) {
@@ -89,7 +89,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
                                                           (status.mode_detail.empty() ? "" : " " + status.mode_detail)});
       last_mode = status.mode;
     }
-    if (st.step % s.record_every == 0) traj.write(st, sim.time_s(), a);
+    if (st.step % s.record_every == 0) {
+      traj.write(st, sim.time_s(), a);
+      audit.add_state(sim.time_s(), st, a);
+    }
     out.sheep_in_goal = sim.sheep_in_goal();
     progress.update(st.step, sim.time_s(), out.sheep_in_goal, st.n_sheep);
     if (!out.success && out.sheep_in_goal == st.n_sheep) {
@@ -100,7 +103,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
     const bool last = st.step >= s.max_steps() || (out.success && s.stop_when_all_in_goal);
     if (last) {
       // The final state is recorded even when it falls between record_every samples.
-      if (st.step % s.record_every != 0) traj.write(st, sim.time_s(), a);
+      if (st.step % s.record_every != 0) {
+        traj.write(st, sim.time_s(), a);
+        audit.add_state(sim.time_s(), st, a);
+      }
       break;
     }
     effort.path_m += st.v_mps[nav].norm() * s.dt_s;
@@ -118,8 +124,8 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   if (final_status.explanation)
     write_explanation_json(dir.file("explain.json"), *final_status.explanation);
 
-  int pair_events = 0, ground_events = 0;
-  for (const ContactEvent& c : contacts.events()) (c.b == kGround ? ground_events : pair_events)++;
+  const AuditReport safety = audit.finish();
+  const std::int64_t ground = safety.contacts.events_by_pair[static_cast<int>(PairKind::Ground)];
   nlohmann::ordered_json j;
   j["success"] = out.success;
   j["completion_time_s"] = out.success ? nlohmann::ordered_json(out.completion_time_s) : nullptr;
@@ -132,10 +138,14 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   j["min_sheep_sheep_distance_m"] = safety.min_sheep_sheep_m;
   j["min_navigator_sheep_distance_m"] = safety.min_navigator_sheep_m;
   j["min_altitude_m"] = safety.min_altitude_m;
-  j["contact_events"] = pair_events + ground_events;
-  j["sheep_contact_events"] = pair_events;
-  j["ground_contact_events"] = ground_events;
-  j["cap_violations"] = safety.cap_violations;
+  j["contact_events"] = safety.contacts.events;
+  j["sheep_contact_events"] = safety.contacts.events - ground;
+  j["ground_contact_events"] = ground;
+  j["contacts_between_samples"] = safety.contacts_between.events;
+  j["near_miss_events"] = safety.near_misses.events + safety.near_misses_between.events;
+  j["cap_violations"] = safety.cap_violations();
+  j["altitude_violations"] = safety.altitude.count;
+  j["audit_clean"] = safety.clean();
   j["navigator_replans"] = final_status.replans;
   j["navigator_infeasible_replans"] = final_status.infeasible_replans;
   j["navigator_path_length_m"] = effort.path_m;

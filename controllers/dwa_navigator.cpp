@@ -24,12 +24,14 @@ RolloutConfig rollout_config(const Scenario& s) {
   return c;
 }
 
-// The internal model is the world's sheep model; its tracking time constant
-// may not be shorter than its own step (tau >= dt holds for the world's).
-SheepModel internal_sheep_model(const Scenario& s) {
-  SheepModelParams m = s.sheep.model;
-  m.tau_s = std::max(m.tau_s, prediction_dt(s));
-  return SheepModel(m, s.sheep.limits, s.r_safe_m, s.sheep.sensing_radius_m);
+// The internal model is the world's sheep model type unless
+// navigator.internal_model names another (a mismatch study), in its
+// prediction use (noise-free: docs/sheep_models.md); its tracking time
+// constant may not be shorter than its own step (tau >= dt holds for the
+// world's).
+std::unique_ptr<SheepBehaviour> internal_sheep_model(const Scenario& s) {
+  return make_sheep_behaviour(s, internal_model_type(s), prediction_dt(s),
+                              SheepBehaviourUse::Prediction);
 }
 
 TargetSelectionParams selection_params(const DwaClusteringParams& c) {
@@ -57,6 +59,7 @@ std::string selection_detail(const TargetSelection& sel) {
 
 DwaNavigator::DwaNavigator(const Scenario& s)
     : prm_(s.navigator.dwa),
+      internal_model_(internal_model_type(s)),
       limits_(s.navigator.limits),
       dt_s_(s.dt_s),
       r_safe_m_(s.r_safe_m),
@@ -65,7 +68,7 @@ DwaNavigator::DwaNavigator(const Scenario& s)
       horizon_s_(rollout_config(s).horizon_steps * prediction_dt(s)),
       period_steps_(std::max<std::int64_t>(1, std::lround(s.navigator.dwa.period_s / s.dt_s))),
       selector_(selection_params(s.navigator.dwa.clustering)),
-      planner_(s.navigator.dwa, s.navigator.limits, internal_sheep_model(s), rollout_config(s)) {
+      planner_(s.navigator.dwa, s.navigator.limits, *internal_sheep_model(s), rollout_config(s)) {
   status_.mode = "search";
 }
 

@@ -19,6 +19,8 @@ class DwaNavigator : public Navigator {
   Vec3 act(const NavigatorObservation& obs) override;
 
   const Planner& planner() const { return planner_; }
+  // The sheep model type its rollouts predict with (navigator.internal_model).
+  SheepModelType internal_model() const { return internal_model_; }
 
  private:
   void replan(const NavigatorObservation& obs);
@@ -29,6 +31,7 @@ class DwaNavigator : public Navigator {
   void explain(const NavigatorObservation& obs, std::shared_ptr<const Plan> plan);
 
   DwaParams prm_;
+  SheepModelType internal_model_;
   MotionLimits limits_;
   double dt_s_;
   double r_safe_m_;

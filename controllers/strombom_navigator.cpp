@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "agents/caps.hpp"
+#include "agents/strombom_sheep.hpp"
 
 namespace skyherd {
 
@@ -68,16 +69,42 @@ StrombomTarget strombom_target(const StrombomParams& prm, const Vec3& nav_p,
 }
 
 StrombomNavigator::StrombomNavigator(const StrombomParams& prm, const MotionLimits& limits,
-                                     double tau_s, double min_altitude_m)
-    : prm_(prm), limits_(limits), tau_s_(tau_s), min_altitude_m_(min_altitude_m) {}
+                                     double tau_s, double min_altitude_m,
+                                     const StrombomStepping& stepping)
+    : prm_(prm),
+      limits_(limits),
+      tau_s_(tau_s),
+      min_altitude_m_(min_altitude_m),
+      stepping_(stepping) {
+  stepping_.period_steps = std::max(1, stepping_.period_steps);
+}
 
 Vec3 StrombomNavigator::act(const NavigatorObservation& obs) {
+  const bool fixed = prm_.step_mode == StrombomStepMode::FixedStep;
+  if (fixed && decided_ && obs.step % stepping_.period_steps != 0)
+    return track_velocity(limits_, held_v_ref_, obs.v_mps, tau_s_);
   const StrombomTarget t =
       strombom_target(prm_, obs.p_m, obs.sheep_p_m, obs.goal_m, min_altitude_m_);
   status_.mode = strombom_mode_name(t.mode);
   Vec3 v_ref = Vec3::Zero();  // hold and search: brake and hover
-  if (t.mode == StrombomMode::Drive || t.mode == StrombomMode::Collect)
-    v_ref = prm_.tracking_gain_per_s * (t.point_m - obs.p_m);
+  const bool moving = t.mode == StrombomMode::Drive || t.mode == StrombomMode::Collect;
+  if (moving && !fixed) v_ref = prm_.tracking_gain_per_s * (t.point_m - obs.p_m);
+  if (moving && fixed) {
+    Vec3 to = t.point_m - obs.p_m;
+    if (stepping_.planar) to.z() = 0;
+    const double dist = to.norm();
+    const std::int64_t m = obs.step / stepping_.period_steps;  // the Strömbom step number
+    const Vec3 eps =
+        StrombomDraws(stepping_.seed, kStrombomNavigatorStream, m).unit(stepping_.planar);
+    Vec3 dir = unit_or_zero(unit_or_zero(to) + prm_.noise * eps);
+    if (stepping_.planar) dir = unit_or_zero(Vec3(dir.x(), dir.y(), 0.0));
+    const double T = stepping_.period_steps * stepping_.dt_s;
+    v_ref = std::min(prm_.delta_s_m, dist) / T * dir;
+  }
+  if (fixed) {
+    held_v_ref_ = v_ref;
+    decided_ = true;
+  }
   return track_velocity(limits_, v_ref, obs.v_mps, tau_s_);
 }
 

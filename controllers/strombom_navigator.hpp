@@ -8,7 +8,16 @@
 //   on the line from the centroid through it;
 // - hold: brake when within hold_factor * r_a of any sheep.
 // The target point is tracked with the capped tracking law
-// a = track(gain * (target - p)).
+// a = track(gain * (target - p)) (step_mode: tracking), or, in Strömbom's
+// discrete manner (step_mode: fixed_step), the navigator decides once per
+// Strömbom step T (sheep.strombom.step in whole dt) and wants to move
+// delta_s towards its target over it: v_ref = min(delta_s, |target - p|) / T
+// unit(unit(target - p) + e eps), held until the next decision and tracked
+// with the capped law (planar: the direction's z dropped, altitude held).
+// eps is the counter-based stream of agents/strombom_sheep.hpp with the key
+// kStrombomNavigatorStream.
+#include <cstdint>
+
 #include "controllers/navigator.hpp"
 
 namespace skyherd {
@@ -27,10 +36,18 @@ StrombomTarget strombom_target(const StrombomParams& prm, const Vec3& navigator_
                                const std::vector<Vec3>& sheep_p_m, const Vec3& goal_m,
                                double min_altitude_m);
 
+// How the fixed_step mode steps (unused in tracking mode).
+struct StrombomStepping {
+  int period_steps = 1;      // whole dt in one Strömbom step
+  double dt_s = 0;
+  bool planar = false;       // sheep.strombom.planar: hold the altitude
+  std::uint64_t seed = 0;    // the scenario's seed
+};
+
 class StrombomNavigator : public Navigator {
  public:
   StrombomNavigator(const StrombomParams& prm, const MotionLimits& limits, double tau_s,
-                    double min_altitude_m);
+                    double min_altitude_m, const StrombomStepping& stepping = {});
   const char* name() const override { return "strombom"; }
   Vec3 act(const NavigatorObservation& obs) override;
 
@@ -39,6 +56,9 @@ class StrombomNavigator : public Navigator {
   MotionLimits limits_;
   double tau_s_;
   double min_altitude_m_;
+  StrombomStepping stepping_;
+  Vec3 held_v_ref_ = Vec3::Zero();  // fixed_step: the decision of this Strömbom step
+  bool decided_ = false;
 };
 
 }  // namespace skyherd

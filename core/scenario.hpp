@@ -25,6 +25,36 @@ struct SheepModelParams {
   double tau_s = 0;       // velocity-tracking time constant, >= dt [s]
 };
 
+// Which sheep behaviour the world runs (sheep.model.type; docs/sheep_models.md):
+// the paper's reference-velocity model, the same without its alignment term
+// (the position-only class of the paper's section 3), or Strömbom et al.
+// 2014's heading model.
+enum class SheepModelType { ReferenceVelocity, PositionOnly, Strombom };
+
+// Strömbom's repulsion from close neighbours: the published sum of unit
+// vectors, or each unit vector weighted by 1/d^2 (later versions).
+enum class StrombomRepulsion { Unit, InverseSquare };
+
+// Strömbom et al. 2014's sheep (baselines.md), with its published defaults.
+// One Strömbom step lasts step_s (rounded to whole dt); the sheep then wants
+// to move delta_m along its new heading, i.e. at delta_m / step, and tracks
+// that velocity under its caps with sheep.model.tau.
+struct StrombomSheepParams {
+  int n_nearest = 0;          // attraction to the n nearest seen sheep (0: all seen)
+  double r_a_m = 0;           // agent interaction (repulsion) distance
+  double rho_a = 0;           // weight of repulsion from agents
+  double c = 0;               // weight of attraction to the n nearest
+  double rho_s = 0;           // weight of repulsion from the navigator
+  double h = 0;               // weight of inertia (previous heading)
+  double e = 0;               // weight of noise
+  double delta_m = 0;         // displacement per Strömbom step
+  double p_graze = 0;         // grazing move probability per step (navigator beyond r_s)
+  double r_s_m = 0;           // navigator detection distance
+  double step_s = 0;          // duration of one Strömbom step, >= dt
+  bool planar = false;        // 2D: horizontal geometry only, v_z = 0 (z held)
+  StrombomRepulsion repulsion = StrombomRepulsion::Unit;
+};
+
 // One seeded cluster of the initial placement.
 struct ClusterSpec {
   Vec3 center_m = Vec3::Zero();
@@ -55,9 +85,13 @@ struct SheepSpec {
   int count = 0;                   // N, the total (divided among clusters)
   double sensing_radius_m = 0;     // R_s
   MotionLimits limits;
-  SheepModelParams model;
+  SheepModelType model_type = SheepModelType::ReferenceVelocity;
+  SheepModelParams model;           // reference_velocity, position_only
+  StrombomSheepParams strombom;     // strombom
   PlacementSpec placement;
 };
+
+enum class StrombomStepMode { Tracking, FixedStep };
 
 // Strömbom et al. 2014 collect/drive heuristic in 3D (baselines.md).
 struct StrombomParams {
@@ -67,9 +101,42 @@ struct StrombomParams {
   double collect_offset_factor = 0;  // collect point r_a * this behind the straggler
   double hold_factor = 0;        // hold when within hold_factor * r_a of a sheep
   double tracking_gain_per_s = 0;  // v_ref = gain * (target - p), capped
+  // tracking: the capped proportional law above, every step. fixed_step:
+  // Strömbom's shepherd step: every Strömbom step (sheep.strombom.step) it
+  // heads for its target at delta_s per step, with noise weight `noise`.
+  StrombomStepMode step_mode = StrombomStepMode::Tracking;
+  double delta_s_m = 0;          // shepherd displacement per Strömbom step (fixed_step)
+  double noise = 0;              // shepherd noise weight e (fixed_step)
 };
 
-enum class NavigatorType { Idle, Strombom, Dwa };
+// Centroid tracking (Tsunoda et al. 2018, 2019): Strömbom's drive branch all
+// the time, never collecting (docs/baselines.md).
+struct CentroidParams {
+  double standoff_m = 0;          // target this far behind the centroid, on the goal line
+  double hold_distance_m = 0;     // brake while a sheep is closer than this (0: never)
+  double tracking_gain_per_s = 0; // v_ref = gain * (target - p), capped
+};
+
+// Farthest-agent targeting (Tsunoda et al. 2018; Lama and di Bernardo 2024).
+struct FarthestParams {
+  double standoff_m = 0;          // d: target d behind the sheep farthest from the goal
+  double tracking_gain_per_s = 0;
+};
+
+// Outmost push (Zhang et al. 2024).
+struct OutmostParams {
+  double delta = 0;               // s = y_out + delta * R_e * unit(y_out - goal)
+  double evasion_range_m = 0;     // R_e, the sheep's evasion range (default R_s)
+  double tracking_gain_per_s = 0; // v_ref = gain * (s - x) + avoidance, capped
+  double avoidance_m3ps = 0;      // k of the overlap avoidance k sum (x - x_j) / |x - x_j|^3
+};
+
+enum class NavigatorType { Idle, Strombom, Dwa, Centroid, Farthest, Outmost };
+
+// The sheep model the DWA navigator predicts with: `same` as the world's
+// (sheep.model.type), or another type with the same parameters (a deliberate
+// model-mismatch study).
+enum class InternalModelType { Same, ReferenceVelocity, PositionOnly, Strombom };
 
 struct NavigatorSpec {
   NavigatorType type = NavigatorType::Strombom;
@@ -78,7 +145,11 @@ struct NavigatorSpec {
   MotionLimits limits;
   double tau_s = 0;             // tracking time constant of its velocity law
   StrombomParams strombom;
+  CentroidParams centroid;
+  FarthestParams farthest;
+  OutmostParams outmost;
   DwaParams dwa;
+  InternalModelType internal_model = InternalModelType::Same;  // dwa only
 };
 
 enum class ContactResponse { None, Bounce };
@@ -91,6 +162,10 @@ struct Scenario {
   Vec3 goal_m = Vec3::Zero();
   double goal_radius_m = 0;  // epsilon
   bool stop_when_all_in_goal = true;
+  // Remove ("deliver") a sheep once it is within the goal radius, as the 2D
+  // literature's codes do: it is no longer observed, stepped or counted in
+  // contacts, and its body stays where it was delivered.
+  bool deliver = false;
   double r_indiv_m = 0;      // body radius of every drone
   double r_safe_m = 0;       // inflated safety radius, > r_indiv
   double altitude_floor_m = 0;  // hard floor: below it is a violation

@@ -16,10 +16,17 @@ struct WorldState {
   int n_sheep = 0;
   std::vector<Vec3> p_m;    // positions, size N + 1
   std::vector<Vec3> v_mps;  // velocities, size N + 1
+  // 1 for a sheep removed at the goal (goal.deliver), size N or empty (none).
+  // A delivered sheep keeps its last position with v = 0; it is not observed,
+  // not stepped by the sheep model and not counted in contacts.
+  std::vector<std::uint8_t> delivered;
 
   int navigator_index() const { return n_sheep; }
   int n_agents() const { return n_sheep + 1; }
   Role role(int agent) const { return agent == n_sheep ? Role::Navigator : Role::Sheep; }
+  bool is_delivered(int agent) const {
+    return agent >= 0 && agent < static_cast<int>(delivered.size()) && delivered[agent] != 0;
+  }
 };
 
 inline const char* role_name(Role r) { return r == Role::Sheep ? "sheep" : "navigator"; }

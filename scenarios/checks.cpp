@@ -101,6 +101,18 @@ void check_relations(const Scenario& s, const Locations& w) {
       s.navigator.tau_s >= s.dt_s, w, "navigator.tau", "dt",
       "tau = " + sec(s.navigator.tau_s) + " is shorter than dt = " + sec(s.dt_s) + " (tau >= dt)");
   if (s.navigator.type == NavigatorType::Dwa) check_dwa_relations(s, w);
+  // The Strömbom step only where it is used: Strömbom sheep (in the world or
+  // the DWA's internal model) or the Strömbom navigator's fixed_step mode.
+  const bool strombom_step_used =
+      s.sheep.model_type == SheepModelType::Strombom ||
+      (s.navigator.type == NavigatorType::Dwa &&
+       s.navigator.internal_model == InternalModelType::Strombom) ||
+      (s.navigator.type == NavigatorType::Strombom &&
+       s.navigator.strombom.step_mode == StrombomStepMode::FixedStep);
+  if (strombom_step_used)
+    relation(s.sheep.strombom.step_s >= s.dt_s, w, "sheep.strombom.step", "dt",
+             "step = " + sec(s.sheep.strombom.step_s) + " is shorter than dt = " + sec(s.dt_s) +
+                 " (step >= dt)");
   const PlacementSpec& p = s.sheep.placement;
   if (p.type != PlacementType::Explicit)
     relation(p.min_spacing_m >= 2 * s.r_indiv_m, w, "sheep.placement.min_spacing", "bodies.r_indiv",

@@ -14,7 +14,9 @@ namespace skyherd {
 //  3. relations: duration >= dt, r_safe > r_indiv, tau >= dt, min_spacing >=
 //     2 r_indiv, positions count == sheep.count, region_max >= region_min,
 //     spread_max >= spread_min; with navigator.type dwa also period >= dt,
-//     horizon >= period, prediction_dt <= horizon, d_far > d_near;
+//     horizon >= period, prediction_dt <= horizon, d_far > d_near; where a
+//     Strömbom step is used (strombom sheep in the world or the internal
+//     model, the strombom navigator's fixed_step) sheep.strombom.step >= dt;
 //  4. initial bodies: every sheep and the navigator start at z >= r_indiv, no
 //     two closer than 2 r_indiv.
 void finish_scenario(Scenario* s, const Locations& where);

@@ -13,6 +13,7 @@ goal:
   position: [0, -100, 40]   # centre of the goal region [m]
   radius: 10                # goal radius epsilon [m]
   stop_when_all_in: true    # stop once every sheep is within the radius
+  deliver: false            # remove a sheep once within the radius (2D literature codes)
 
 bodies:
   r_indiv: 0.25             # body radius of every drone [m]
@@ -31,6 +32,7 @@ sheep:
     a_max_up: 1.5           # upward acceleration cap [m/s^2]
     a_max_down: 1.5         # downward acceleration cap [m/s^2]
   model:
+    type: reference_velocity  # reference_velocity | position_only | strombom (docs/sheep_models.md)
     w_coh: 0.3              # cohesion weight [1/s]
     w_sep: 2.0              # separation weight [m^3/s]
     w_ali: 0.9              # alignment weight [-]
@@ -38,6 +40,20 @@ sheep:
     w_v: 0.05               # virtual resting neighbours in the alignment mean [-]
     delta: 0.5              # smoothing of the inflated distance [m]
     tau: 0.06               # velocity-tracking time constant, >= dt [s]
+  strombom:                 # Strombom et al. 2014's sheep (model.type: strombom), published defaults
+    n_nearest: 0            # attraction to the n nearest seen sheep; 0: every seen sheep
+    r_a: 2.0                # agent interaction distance: repulsion from sheep closer than this [m]
+    rho_a: 2.0              # weight of repulsion from agents [-]
+    c: 1.05                 # weight of attraction to the n nearest [-]
+    rho_s: 1.0              # weight of repulsion from the navigator [-]
+    h: 0.5                  # weight of inertia (previous heading) [-]
+    e: 0.3                  # weight of noise [-]
+    delta: 1.0              # displacement per Strombom step [m]
+    p_graze: 0.05           # grazing move probability per step, navigator beyond r_s [-]
+    r_s: 65                 # navigator detection distance [m]
+    step: 0.5               # duration of one Strombom step (whole steps of dt), >= dt [s]
+    planar: false           # 2D: horizontal geometry only, z held
+    repulsion: unit         # unit (published) | inverse_square
   placement:
     type: random_clusters   # explicit | clusters | random_clusters
     min_spacing: 2.0        # sheep centres at least this far apart [m]
@@ -50,7 +66,7 @@ sheep:
       min_center_gap: 25    # centres at least this far apart [m]
 
 navigator:
-  type: dwa                 # idle | strombom | dwa
+  type: dwa                 # idle | strombom | dwa | centroid | farthest | outmost
   start: [0, 30, 35]        # initial position [m]
   sensing_radius: 60        # R_d [m]
   tau: 0.06                 # velocity-tracking time constant, >= dt [s]
@@ -68,11 +84,27 @@ navigator:
     collect_offset_factor: 1.0  # collect point r_a * this behind the straggler [-]
     hold_factor: 3.0        # hold still within hold_factor * r_a of a sheep [-]
     tracking_gain: 0.5      # v_ref = tracking_gain * (target - p), capped [1/s]
+    step_mode: tracking     # tracking | fixed_step (delta_s per Strombom step sheep.strombom.step)
+    delta_s: 1.5            # shepherd displacement per Strombom step, fixed_step [m]
+    noise: 0.3              # shepherd noise weight e, fixed_step [-]
+  centroid:                 # centroid tracking: Strombom's drive branch all the time
+    standoff: 10            # target this far behind the centroid, on the goal line [m]
+    hold_distance: 6        # brake while a sheep is closer than this; 0: never [m]
+    tracking_gain: 0.5      # v_ref = tracking_gain * (target - p), capped [1/s]
+  farthest:                 # farthest-agent targeting
+    standoff: 5             # d: target d behind the sheep farthest from the goal [m]
+    tracking_gain: 0.5      # v_ref = tracking_gain * (target - p), capped [1/s]
+  outmost:                  # outmost push (Zhang et al. 2024)
+    delta: 0.5              # s = y_out + delta * R_e * unit(y_out - goal) [-]
+    evasion_range: 10       # R_e, the sheep's evasion range (default: sheep.sensing_radius) [m]
+    tracking_gain: 0.5      # v_ref = tracking_gain * (s - x) + avoidance, capped [1/s]
+    avoidance: 2            # k of the overlap avoidance k * sum (x - x_j) / d_j^3, d_j the distance to sheep j [m^3/s]
   # The paper's navigator (navigator.type: dwa), section 4.
   period: 0.3               # replanning and clustering period T_period, >= dt [s]
   horizon: 2.0              # prediction horizon T_pred, >= period [s]
   prediction_dt: 0.06       # step of the internal prediction model, <= horizon (default: dt) [s]
   prediction_radius: 0      # predict sheep within this of the navigator, the others coast; 0: all [m]
+  internal_model: same      # same | reference_velocity | position_only | strombom: rollouts' sheep model
   threads: 1                # threads for the candidate rollouts
   explain_at: -1            # write explain.json at the first replan at or after this time; < 0: never [s]
   clustering:               # target selection by DBSCAN (docs/clustering.md)

@@ -137,7 +137,25 @@ const std::vector<Choice> kPlacementTypes = {
 const std::vector<Choice> kNavigatorTypes = {
     {"idle", static_cast<int>(NavigatorType::Idle)},
     {"strombom", static_cast<int>(NavigatorType::Strombom)},
-    {"dwa", static_cast<int>(NavigatorType::Dwa)}};
+    {"dwa", static_cast<int>(NavigatorType::Dwa)},
+    {"centroid", static_cast<int>(NavigatorType::Centroid)},
+    {"farthest", static_cast<int>(NavigatorType::Farthest)},
+    {"outmost", static_cast<int>(NavigatorType::Outmost)}};
+const std::vector<Choice> kSheepModelTypes = {
+    {"reference_velocity", static_cast<int>(SheepModelType::ReferenceVelocity)},
+    {"position_only", static_cast<int>(SheepModelType::PositionOnly)},
+    {"strombom", static_cast<int>(SheepModelType::Strombom)}};
+const std::vector<Choice> kInternalModelTypes = {
+    {"same", static_cast<int>(InternalModelType::Same)},
+    {"reference_velocity", static_cast<int>(InternalModelType::ReferenceVelocity)},
+    {"position_only", static_cast<int>(InternalModelType::PositionOnly)},
+    {"strombom", static_cast<int>(InternalModelType::Strombom)}};
+const std::vector<Choice> kStrombomRepulsions = {
+    {"unit", static_cast<int>(StrombomRepulsion::Unit)},
+    {"inverse_square", static_cast<int>(StrombomRepulsion::InverseSquare)}};
+const std::vector<Choice> kStrombomStepModes = {
+    {"tracking", static_cast<int>(StrombomStepMode::Tracking)},
+    {"fixed_step", static_cast<int>(StrombomStepMode::FixedStep)}};
 const std::vector<Choice> kIgnoreShapes = {
     {"none", static_cast<int>(IgnoreShapeParam::None)},
     {"cylinder", static_cast<int>(IgnoreShapeParam::Cylinder)},
@@ -152,6 +170,10 @@ std::vector<Entry> run_rows() {
       real("goal.radius", kPositive, kRequired, "m", "goal radius epsilon", FIELD(goal_radius_m)),
       flag("goal.stop_when_all_in", true, "stop the run once every sheep is within the radius",
            FIELD(stop_when_all_in_goal)),
+      flag("goal.deliver", false,
+           "remove (deliver) a sheep once it is within the radius: no longer observed, stepped "
+           "or counted in contacts",
+           FIELD(deliver)),
       real("bodies.r_indiv", kPositive, 0.25, "m", "body radius of every drone", FIELD(r_indiv_m)),
       real("bodies.r_safe", kPositive, 0.75, "m", "inflated safety radius, > r_indiv",
            FIELD(r_safe_m)),
@@ -180,6 +202,10 @@ std::vector<Entry> sheep_rows() {
            FIELD(sheep.limits.a_max_up_mps2)),
       real("sheep.limits.a_max_down", kPositive, 1.5, "m/s^2", "downward acceleration cap",
            FIELD(sheep.limits.a_max_down_mps2)),
+      choice("sheep.model.type", kSheepModelTypes, "reference_velocity",
+             "the sheep's behaviour: reference_velocity (the paper's), position_only (without "
+             "alignment) or strombom (sheep.strombom.*)",
+             FIELD(sheep.model_type)),
       real("sheep.model.w_coh", kNonNegative, 0.3, "1/s", "cohesion weight",
            FIELD(sheep.model.w_coh)),
       real("sheep.model.w_sep", kNonNegative, 2.0, "m^3/s", "separation weight",
@@ -196,6 +222,46 @@ std::vector<Entry> sheep_rows() {
           real("sheep.model.tau", kPositive, kRequired, "s",
                "velocity-tracking time constant, >= dt (default: dt)", FIELD(sheep.model.tau_s)),
           "dt"),
+  };
+}
+
+// Strömbom et al. 2014's sheep (sheep.model.type: strombom), its published
+// defaults (baselines.md); read whatever the type is.
+std::vector<Entry> strombom_sheep_rows() {
+  return {
+      integer("sheep.strombom.n_nearest", 0, kMaxCount, 0,
+              "attraction to the n nearest seen sheep (0: every seen sheep, N-1 when all are "
+              "seen)",
+              FIELD(sheep.strombom.n_nearest)),
+      real("sheep.strombom.r_a", kPositive, 2.0, "m", "agent interaction distance r_a: repulsion "
+           "from the sheep closer than this", FIELD(sheep.strombom.r_a_m)),
+      real("sheep.strombom.rho_a", kNonNegative, 2.0, "", "weight of repulsion from agents",
+           FIELD(sheep.strombom.rho_a)),
+      real("sheep.strombom.c", kNonNegative, 1.05, "", "weight of attraction to the n nearest",
+           FIELD(sheep.strombom.c)),
+      real("sheep.strombom.rho_s", kNonNegative, 1.0, "", "weight of repulsion from the navigator",
+           FIELD(sheep.strombom.rho_s)),
+      real("sheep.strombom.h", kNonNegative, 0.5, "", "weight of inertia (previous heading)",
+           FIELD(sheep.strombom.h)),
+      real("sheep.strombom.e", kNonNegative, 0.3, "", "weight of noise",
+           FIELD(sheep.strombom.e)),
+      real("sheep.strombom.delta", kPositive, 1.0, "m", "displacement per Strömbom step",
+           FIELD(sheep.strombom.delta_m)),
+      real("sheep.strombom.p_graze", Range{0, false, 1, false}, 0.05, "",
+           "grazing move probability per step while the navigator is beyond r_s",
+           FIELD(sheep.strombom.p_graze)),
+      real("sheep.strombom.r_s", kPositive, 65.0, "m", "navigator detection distance r_s",
+           FIELD(sheep.strombom.r_s_m)),
+      real("sheep.strombom.step", kPositive, 0.5, "s",
+           "duration of one Strömbom step (whole steps of dt), >= dt",
+           FIELD(sheep.strombom.step_s)),
+      flag("sheep.strombom.planar", false,
+           "2D mode: horizontal distances and headings only, v_z = 0 (z held)",
+           FIELD(sheep.strombom.planar)),
+      choice("sheep.strombom.repulsion", kStrombomRepulsions, "unit",
+             "repulsion from close sheep: unit (sum of unit vectors, as published) or "
+             "inverse_square (each weighted by 1/d^2)",
+             FIELD(sheep.strombom.repulsion)),
   };
 }
 
@@ -287,6 +353,48 @@ std::vector<Entry> strombom_rows() {
       real("navigator.strombom.tracking_gain", kPositive, 0.5, "1/s",
            "v_ref = tracking_gain * (target - p), capped",
            FIELD(navigator.strombom.tracking_gain_per_s)),
+      choice("navigator.strombom.step_mode", kStrombomStepModes, "tracking",
+             "tracking (the capped proportional law every dt) or fixed_step (delta_s per "
+             "Strömbom step sheep.strombom.step, with noise)",
+             FIELD(navigator.strombom.step_mode)),
+      real("navigator.strombom.delta_s", kPositive, 1.5, "m",
+           "shepherd displacement per Strömbom step (fixed_step)",
+           FIELD(navigator.strombom.delta_s_m)),
+      real("navigator.strombom.noise", kNonNegative, 0.3, "",
+           "shepherd noise weight e (fixed_step)", FIELD(navigator.strombom.noise)),
+  };
+}
+
+// The other baselines (docs/baselines.md), read whatever navigator.type is.
+std::vector<Entry> baseline_rows() {
+  return {
+      real("navigator.centroid.standoff", kPositive, 10.0, "m",
+           "target this far behind the observed sheep's centroid, on the goal line",
+           FIELD(navigator.centroid.standoff_m)),
+      real("navigator.centroid.hold_distance", kNonNegative, 6.0, "m",
+           "brake while a sheep is closer than this (0: never)",
+           FIELD(navigator.centroid.hold_distance_m)),
+      real("navigator.centroid.tracking_gain", kPositive, 0.5, "1/s",
+           "v_ref = tracking_gain * (target - p), capped",
+           FIELD(navigator.centroid.tracking_gain_per_s)),
+      real("navigator.farthest.standoff", kNonNegative, 5.0, "m",
+           "d: target d behind the observed sheep farthest from the goal",
+           FIELD(navigator.farthest.standoff_m)),
+      real("navigator.farthest.tracking_gain", kPositive, 0.5, "1/s",
+           "v_ref = tracking_gain * (target - p), capped",
+           FIELD(navigator.farthest.tracking_gain_per_s)),
+      real("navigator.outmost.delta", kNonNegative, 0.5, "",
+           "s = y_out + delta * R_e * unit(y_out - goal)", FIELD(navigator.outmost.delta)),
+      defaults_to(real("navigator.outmost.evasion_range", kPositive, kRequired, "m",
+                       "R_e, the sheep's evasion range (default: sheep.sensing_radius)",
+                       FIELD(navigator.outmost.evasion_range_m)),
+                  "sheep.sensing_radius"),
+      real("navigator.outmost.tracking_gain", kPositive, 0.5, "1/s",
+           "v_ref = tracking_gain * (s - x) + avoidance, capped",
+           FIELD(navigator.outmost.tracking_gain_per_s)),
+      real("navigator.outmost.avoidance", kNonNegative, 2.0, "m^3/s",
+           "k of the overlap avoidance k * sum (x - x_j) / d_j^3, d_j the distance to sheep j",
+           FIELD(navigator.outmost.avoidance_m3ps)),
   };
 }
 
@@ -308,6 +416,10 @@ std::vector<Entry> dwa_rows() {
            "predict sheep within this of the navigator, the others coast (0: every observed "
            "sheep)",
            FIELD(navigator.dwa.prediction_radius_m)),
+      choice("navigator.internal_model", kInternalModelTypes, "same",
+             "sheep model of the rollouts: same (sheep.model.type) or another type with the "
+             "same parameters (a mismatch study)",
+             FIELD(navigator.internal_model)),
       integer("navigator.threads", 1, 64, 1, "threads for the candidate rollouts",
               FIELD(navigator.dwa.threads)),
       real("navigator.explain_at", kAny, -1.0, "s",
@@ -397,8 +509,8 @@ std::vector<Entry> output_rows() {
 
 std::vector<Entry> build_table() {
   std::vector<Entry> all;
-  for (auto part : {run_rows(), sheep_rows(), placement_rows(), navigator_rows(), strombom_rows(),
-                    dwa_rows(), output_rows()})
+  for (auto part : {run_rows(), sheep_rows(), strombom_sheep_rows(), placement_rows(),
+                    navigator_rows(), strombom_rows(), baseline_rows(), dwa_rows(), output_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
 }

@@ -7,7 +7,7 @@
 namespace skyherd {
 
 Planner::Planner(const DwaParams& prm, const MotionLimits& nav_limits,
-                 const SheepModel& sheep_model, const RolloutConfig& cfg)
+                 const SheepBehaviour& sheep_model, const RolloutConfig& cfg)
     : candidates_(generate_candidates(prm.candidates, nav_limits, cfg.dt_pred_s,
                                       cfg.horizon_steps * cfg.dt_pred_s)),
       critics_(make_critics(prm.critics)),

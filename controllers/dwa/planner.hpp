@@ -35,7 +35,7 @@ struct Plan {
 
 class Planner {
  public:
-  Planner(const DwaParams& prm, const MotionLimits& nav_limits, const SheepModel& sheep_model,
+  Planner(const DwaParams& prm, const MotionLimits& nav_limits, const SheepBehaviour& sheep_model,
           const RolloutConfig& cfg);
 
   Plan plan(const PlanContext& ctx, const PredictionStart& start);

@@ -8,8 +8,11 @@
 
 namespace skyherd {
 
-InternalModel::InternalModel(const SheepModel& sheep_model, const RolloutConfig& cfg)
-    : sheep_(sheep_model), cfg_(cfg) {}
+InternalModel::InternalModel(const SheepBehaviour& sheep_model, const RolloutConfig& cfg)
+    : sheep_(sheep_model.clone()), cfg_(cfg) {}
+
+InternalModel::InternalModel(const InternalModel& o)
+    : sheep_(o.sheep_->clone()), cfg_(o.cfg_), p_(o.p_), v_(o.v_), a_(o.a_) {}
 
 namespace {
 
@@ -49,9 +52,10 @@ void InternalModel::roll_out(const PredictionStart& start, const Candidate& c, R
   for (int j = 0;; ++j) {
     record_step(j, nav_p, p_, out);
     // The same call the world makes; it also gives the closest sheep pair.
+    // Step j: a model with its own clock restarts its state at j = 0.
     double min_pair = std::numeric_limits<double>::infinity();
-    const SheepPopulation pop{p_.data(), v_.data(), n, &nav_p, start.n_active};
-    sheep_.accelerations(pop, a_.data(), &min_pair);
+    const SheepPopulation pop{p_.data(), v_.data(), n, &nav_p, start.n_active, nullptr, j};
+    sheep_->accelerations(pop, a_.data(), &min_pair);
     out->min_sheep_pair_m = std::min(out->min_sheep_pair_m, min_pair);
     if (j == H) break;
     const Vec3 nav_a = candidate_acceleration(c, j * dt, nav_v, cfg_.nav_limits, dt);

@@ -1,12 +1,15 @@
 #pragma once
 // The navigator's internal model (section 4.2, "short-horizon prediction"):
-// for one candidate, the observed sheep are stepped with the world's own
-// sheep-model functions (agents/sheep_model.hpp) and explicit Euler
+// for one candidate, the observed sheep are stepped with a sheep behaviour
+// (agents/sheep_behaviour.hpp: by default the world's own type, its
+// prediction use) and explicit Euler
 // (core/integrator.hpp), the navigator following the candidate's schedule.
 // No Bullet: feasibility is a plain distance check on the predicted states.
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "agents/sheep_behaviour.hpp"
 #include "agents/sheep_model.hpp"
 #include "controllers/dwa/candidates.hpp"
 #include "core/limits.hpp"
@@ -53,12 +56,14 @@ struct Rollout {
 
 class InternalModel {
  public:
-  InternalModel(const SheepModel& sheep_model, const RolloutConfig& cfg);
+  InternalModel(const SheepBehaviour& sheep_model, const RolloutConfig& cfg);
+  InternalModel(const InternalModel& o);
+  InternalModel(InternalModel&&) = default;
   // Predicts one candidate into *out (buffers reused between calls).
   void roll_out(const PredictionStart& start, const Candidate& c, Rollout* out);
 
  private:
-  SheepModel sheep_;  // its own copy: scratch buffers per thread
+  std::unique_ptr<SheepBehaviour> sheep_;  // its own copy: scratch buffers and state per thread
   RolloutConfig cfg_;
   std::vector<Vec3> p_, v_, a_;
 };

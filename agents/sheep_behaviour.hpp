@@ -1,0 +1,76 @@
+#pragma once
+// The sheep behaviour interface: from the sheep (and the navigator) one
+// population sees, the capped acceleration of each sheep. The world's step
+// and the DWA navigator's internal model both call it, so every sheep model
+// works with every navigator (docs/sheep_models.md). Implementations:
+// - SheepModel (agents/sheep_model.hpp): the paper's reference-velocity
+//   model, and with its alignment term removed the position-only class;
+// - StrombomSheep (agents/strombom_sheep.hpp): Strömbom et al. 2014.
+#include <cstdint>
+#include <memory>
+
+#include "core/scenario.hpp"
+#include "core/vec.hpp"
+
+namespace skyherd {
+
+// The agents one sheep-model evaluation sees: sheep 0..n-1 and, when
+// navigator_p_m is not null, the navigator. Accelerations are computed for
+// the first n_active sheep (n_active < 0: all); the others are only seen (the
+// navigator's internal model lets far sheep coast).
+struct SheepPopulation {
+  const Vec3* p_m = nullptr;
+  const Vec3* v_mps = nullptr;
+  int n = 0;
+  const Vec3* navigator_p_m = nullptr;
+  int n_active = -1;
+  // The sheep's identities, for models with per-sheep state (Strömbom's
+  // heading and noise stream): ids[k] is the world index of entry k. Null:
+  // entry k is sheep k. The world passes them when delivered sheep are left
+  // out; the internal model does not (its state starts afresh each rollout).
+  const int* ids = nullptr;
+  // Step index of this evaluation: the world's step, or the prediction step
+  // 0..H of a rollout. Models with a slower clock (Strömbom's step) decide
+  // at multiples of their period and restart their per-sheep state at 0.
+  std::int64_t step = 0;
+
+  int active() const { return n_active < 0 ? n : n_active; }
+  int id(int k) const { return ids ? ids[k] : k; }
+};
+
+class SheepBehaviour {
+ public:
+  virtual ~SheepBehaviour() = default;
+  virtual std::unique_ptr<SheepBehaviour> clone() const = 0;
+  virtual SheepModelType type() const = 0;
+
+  // The capped acceleration of every active sheep, written to
+  // a_out[0..pop.active()). When min_pair_m is not null it receives the
+  // smallest centre distance between two sheep that see each other (at least
+  // one active), +inf if none. Not thread-safe (scratch buffers and, for
+  // stateful models, per-sheep state): one instance per thread.
+  virtual void accelerations(const SheepPopulation& pop, Vec3* a_out,
+                             double* min_pair_m = nullptr) = 0;
+};
+
+// How an instance is used: the world's own (with its noise), or a
+// navigator's prediction of it (noise-free expectation, docs/sheep_models.md).
+enum class SheepBehaviourUse { World, Prediction };
+
+// The behaviour of the given type with the scenario's parameters, stepping
+// at dt_s (the world's dt, or the internal model's prediction dt; the
+// tracking time constant is raised to dt_s if shorter).
+std::unique_ptr<SheepBehaviour> make_sheep_behaviour(const Scenario& s, SheepModelType type,
+                                                     double dt_s, SheepBehaviourUse use);
+
+// The world's behaviour of the scenario (sheep.model.type, dt).
+std::unique_ptr<SheepBehaviour> make_world_sheep_behaviour(const Scenario& s);
+
+// The type the DWA navigator predicts with: navigator.internal_model, or
+// the world's type when that is `same`.
+SheepModelType internal_model_type(const Scenario& s);
+
+// "reference_velocity", "position_only", "strombom" (the scenario names).
+const char* sheep_model_type_name(SheepModelType t);
+
+}  // namespace skyherd

@@ -1,0 +1,104 @@
+#include "apps/audit_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "apps/run_dir.hpp"
+#include "audit/audit_file.hpp"
+#include "core/errors.hpp"
+
+namespace skyherd {
+
+namespace {
+
+struct AuditArgs {
+  std::string trajectory;
+  std::string out;
+  AuditSettings settings;
+};
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  if (!f) throw std::runtime_error("write error on " + path);
+}
+
+std::string counts_line(const AuditReport& r) {
+  return "contact events " + std::to_string(r.contacts.events) + " at samples, " +
+         std::to_string(r.contacts_between.events) + " between; near misses " +
+         std::to_string(r.near_misses.events) + " at samples, " + std::to_string(r.near_misses_between.events) +
+         " between; speed " + std::to_string(r.speed.count) + ", acceleration " +
+         std::to_string(r.acceleration.count) + ", altitude " + std::to_string(r.altitude.count);
+}
+
+int run_audit(const AuditArgs& a) {
+  try {
+    const AuditPlan plan = plan_audit(a.settings);
+    const AuditReport r = audit_trajectory_file(a.trajectory, plan);
+    RunDir dir(a.out);
+    write_text(dir.file("audit.json"), audit_json(r));
+    write_text(dir.file("audit.md"), audit_markdown(r));
+    dir.commit();
+    std::cout << "audit: " << a.trajectory << ": " << r.samples << " samples of " << r.agents << " agents: "
+              << (r.clean() ? "clean" : std::to_string(r.violations()) + " violations") << "\n  "
+              << counts_line(r) << "\noutputs: " << a.out << " (audit.json, audit.md)\n";
+    return r.clean() ? 0 : 1;
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "skyherd audit: error: " << e.what() << "\n";
+  }
+  return 2;
+}
+
+}  // namespace
+
+void add_audit_command(CLI::App& app, std::function<int()>* action) {
+  auto a = std::make_shared<AuditArgs>();
+  AuditSettings& s = a->settings;
+  CLI::App* cmd = app.add_subcommand(
+      "audit",
+      "Audit a trajectory CSV: contacts (at and between samples), near misses, speed and acceleration "
+      "caps, altitude floor. Exit status 0 clean, 1 violations, 2 bad input");
+  cmd->add_option("trajectory", a->trajectory,
+                  "Trajectory CSV: skyherd's trajectory.csv or any CSV with t,agent,x,y,z "
+                  "(optional role, vx,vy,vz, ax,ay,az); docs/audit.md")
+      ->required();
+  cmd->add_option("--out", a->out,
+                  "Directory to create with audit.json and audit.md (written to a temporary directory and "
+                  "renamed into place; an existing directory of that name is replaced)")
+      ->required();
+  cmd->add_option("--scenario", s.scenario,
+                  "Scenario YAML giving r_indiv, r_safe, the altitude floor and the caps (flags override it); "
+                  "without a role column, agent sheep.count is the navigator");
+  cmd->add_option("--r-indiv", s.r_indiv_m, "Body radius [m]: contact below 2 r_indiv");
+  cmd->add_option("--r-safe", s.r_safe_m, "Safety radius [m], >= r_indiv: near miss below 2 r_safe");
+  cmd->add_option("--altitude-floor", s.altitude_floor_m, "Altitude floor [m]: z below it is a violation");
+  const char* cap_help[kCapCount] = {"horizontal speed cap [m/s]", "climb speed cap [m/s]",
+                                     "descent speed cap [m/s]", "horizontal acceleration cap [m/s^2]",
+                                     "upward acceleration cap [m/s^2]", "downward acceleration cap [m/s^2]"};
+  for (int role = 0; role < 2; ++role)
+    for (int cap = 0; cap < kCapCount; ++cap) {
+      const std::string who = role == 0 ? "sheep" : "navigator";
+      cmd->add_option("--" + who + "-" + cap_flag_suffix(cap), s.caps[role][cap],
+                      std::string(who == "sheep" ? "Sheep " : "Navigator ") + cap_help[cap] +
+                          " (unset and no scenario: not checked)");
+    }
+  cmd->add_option("--navigator-id", s.navigator_id,
+                  "Without a role column: this agent is the navigator (default: agent sheep.count of "
+                  "--scenario, else none, all sheep)");
+  cmd->add_option("--cap-tolerance", s.cap_tolerance_rel,
+                  "Relative cap tolerance: x violates cap B when x > B (1 + REL) + ABS")
+      ->capture_default_str();
+  cmd->add_option("--cap-tolerance-abs", s.cap_tolerance_abs, "Absolute cap tolerance ABS [m/s, m/s^2]")
+      ->capture_default_str();
+  cmd->add_option("--closest-pairs", s.closest_pairs, "Number of closest pairs listed")->capture_default_str();
+  cmd->add_option("--max-events", s.max_events, "Events kept in the outputs (counts are always complete)")
+      ->capture_default_str();
+  cmd->callback([a, action] { *action = [a] { return run_audit(*a); }; });
+}
+
+}  // namespace skyherd

@@ -1,0 +1,485 @@
+// skyherd batch: the scheduler. Each run is simulated in a child process of
+// its own (fork, no exec): the parent stays single-threaded, so forking is
+// safe; a run cannot disturb another (its own world, memory, crash); a
+// wall-clock limit is a SIGKILL; and PR_SET_PDEATHSIG takes the children down
+// with the parent, so a killed batch leaves no run behind that could race the
+// restarted one.
+#include "apps/batch.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+#include <type_traits>
+
+#include "apps/batch_report.hpp"
+#include "apps/run_dir.hpp"
+#include "apps/runner.hpp"
+#include "core/errors.hpp"
+#include "core/number_format.hpp"
+#include "scenarios/scenario_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace skyherd {
+
+// ---- shards ------------------------------------------------------------------
+
+namespace {
+
+bool parse_int(const std::string& t, long long* out) {
+  if (t.empty()) return false;
+  size_t used = 0;
+  try {
+    *out = std::stoll(t, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == t.size();
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const size_t slash = text.find('/');
+  long long i = -1, n = -1;
+  if (slash == std::string::npos || !parse_int(text.substr(0, slash), &i) ||
+      !parse_int(text.substr(slash + 1), &n) || n < 1 || i < 0 || i >= n || n > 1000000)
+    throw InputError("--shard: '" + text + "' is not a shard (I/N with 0 <= I < N, e.g. 0/4)");
+  return {static_cast<int>(i), static_cast<int>(n)};
+}
+
+Shard shard_from_slurm(const std::function<const char*(const char*)>& getenv) {
+  auto get = [&](const char* name, bool required, long long fallback) {
+    const char* v = getenv(name);
+    if (!v || !*v) {
+      if (required)
+        throw InputError(std::string("--shard-from-slurm: ") + name +
+                         " is not set (run inside an `sbatch --array` job, or give --shard I/N)");
+      return fallback;
+    }
+    long long x = 0;
+    if (!parse_int(v, &x))
+      throw InputError(std::string("--shard-from-slurm: ") + name + "='" + v + "' is not an integer");
+    return x;
+  };
+  const long long id = get("SLURM_ARRAY_TASK_ID", true, 0);
+  const long long count = get("SLURM_ARRAY_TASK_COUNT", true, 0);
+  const long long min = get("SLURM_ARRAY_TASK_MIN", false, 0);
+  const long long step = get("SLURM_ARRAY_TASK_STEP", false, 1);
+  const long long offset = id - min;
+  if (count < 1 || step < 1 || offset < 0 || offset % step != 0 || offset / step >= count)
+    throw InputError("--shard-from-slurm: task " + std::to_string(id) + " of an array of " +
+                     std::to_string(count) + " (min " + std::to_string(min) + ", step " +
+                     std::to_string(step) +
+                     ") is not part of a contiguous array (use --array=0-N-1 or --array=A-B:S)");
+  return {static_cast<int>(offset / step), static_cast<int>(count)};
+}
+
+// ---- files ---------------------------------------------------------------------
+
+bool run_complete(const std::string& run_dir) {
+  std::error_code ec;
+  return fs::exists(fs::path(run_dir) / "summary.json", ec) ||
+         fs::exists(fs::path(run_dir) / "error.txt", ec);
+}
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+  const fs::path p(path);
+  const fs::path tmp = p.parent_path() / ("." + p.filename().string() + ".tmp-" + std::to_string(getpid()));
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) throw std::runtime_error("write error on " + tmp.string());
+  }
+  fs::rename(tmp, p);
+}
+
+DirLock::DirLock(const std::string& dir) {
+  const std::string path = (fs::path(dir) / ".batch.lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw InputError(dir + ": in use by another skyherd batch or merge (" + path +
+                       " is locked); wait for it or give another --out");
+    throw std::runtime_error("cannot lock " + path + ": " + std::strerror(err));
+  }
+}
+
+DirLock::~DirLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the flock
+}
+
+void remove_stale_temporaries(const std::string& runs_dir) {
+  std::error_code ec;
+  if (!fs::is_directory(runs_dir, ec)) return;
+  std::vector<fs::path> stale;
+  for (const fs::directory_entry& e : fs::directory_iterator(runs_dir)) {
+    const std::string name = e.path().filename().string();
+    // Hidden: RunDir temporaries (.ID.tmp-PID, .ID.tmp-PID.old) of runs that
+    // were killed. A visible directory without a result is not one of ours
+    // either way: redo it.
+    if (name[0] == '.' || (e.is_directory() && !run_complete(e.path().string())))
+      stale.push_back(e.path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
+// ---- the manifest -----------------------------------------------------------------
+
+std::string sweep_manifest(const Sweep& sw, const std::vector<SweepRun>& runs) {
+  nlohmann::ordered_json j;
+  j["format"] = "skyherd batch 1";
+  j["name"] = sw.name;
+  j["base"] = sw.base_as_given;
+  // The resolved base scenario with the common overrides: a changed base file
+  // is a different sweep; a changed comment in it is not.
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(
+                    fnv1a64(to_yaml(parse_scenario(sw.base_text, sw.base_path, sw.sets)))));
+  j["base_scenario_fnv1a64"] = hash;
+  j["seed"] = sw.seed;
+  if (sw.explicit_seeds)
+    j["seeds"] = sw.seed_list;
+  else
+    j["seeds"] = sw.seed_count;
+  j["axes"] = nlohmann::ordered_json::array();
+  for (const SweepAxis& a : sw.axes) j["axes"].push_back({{"key", a.key}, {"values", a.values}});
+  j["set"] = sw.sets;
+  j["common_seeds"] = sw.common_seed_axes;
+  j["wall_limit_s"] = sw.wall_limit_s;
+  j["runs"] = nlohmann::ordered_json::array();
+  for (const SweepRun& r : runs) {
+    nlohmann::ordered_json o;
+    o["index"] = r.index;
+    o["id"] = r.id;
+    o["values"] = r.values;
+    o["rep"] = r.rep;
+    o["seed"] = r.seed;
+    o["seed_key"] = r.seed_key;
+    j["runs"].push_back(o);
+  }
+  return j.dump(1) + "\n";
+}
+
+namespace {
+
+// The first top-level key in which two manifests differ, for the message.
+std::string first_difference(const std::string& a, const std::string& b) {
+  try {
+    const auto ja = nlohmann::ordered_json::parse(a), jb = nlohmann::ordered_json::parse(b);
+    for (auto it = ja.begin(); it != ja.end(); ++it)
+      if (!jb.contains(it.key()) || jb[it.key()] != it.value()) return it.key();
+    return "its keys";
+  } catch (const std::exception&) {
+    return "format";
+  }
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// RunOptions::write_trajectory when the runner has it; otherwise the
+// trajectory is written and deleted after the run.
+template <class T, class = void>
+struct HasWriteTrajectory : std::false_type {};
+template <class T>
+struct HasWriteTrajectory<T, std::void_t<decltype(std::declval<T&>().write_trajectory)>>
+    : std::true_type {};
+
+template <class T>
+void set_write_trajectory(T* o, bool on) {
+  if constexpr (HasWriteTrajectory<T>::value) o->write_trajectory = on;
+}
+
+// A failed run: its directory with error.txt (and the resolved scenario when
+// it loaded), renamed into place like any run.
+void record_failure(const std::string& run_dir, const std::string& error, const Scenario* s) {
+  RunDir d(run_dir);
+  {
+    std::ofstream f(d.file("error.txt"), std::ios::binary);
+    f << error << "\n";
+    if (!f) throw std::runtime_error("write error on " + d.file("error.txt"));
+  }
+  if (s) {
+    std::ofstream f(d.file("scenario.yaml"), std::ios::binary);
+    f << to_yaml(*s);
+  }
+  d.commit();
+}
+
+// The child process: one run, then _exit (no atexit handlers, no flushing of
+// the parent's buffers).
+[[noreturn]] void child_main(const Sweep& sw, const SweepRun& r, const std::string& run_dir,
+                             bool trajectories, pid_t parent, int lock_fd) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(97);  // the parent died before the prctl
+  if (lock_fd >= 0) ::close(lock_fd);
+  try {
+    Scenario s;
+    try {
+      s = parse_scenario(sw.base_text, sw.base_path, r.overrides);
+    } catch (const InputError& e) {
+      // "--set:K:C: key: what" -> "key: what": the row shows the axis values.
+      std::string msg = e.what();
+      if (msg.rfind("--set:", 0) == 0 && msg.find(": ") != std::string::npos)
+        msg = msg.substr(msg.find(": ") + 2);
+      record_failure(run_dir, "invalid scenario: " + msg, nullptr);
+      ::_exit(0);
+    }
+    try {
+      RunOptions o;
+      o.out_dir = run_dir;
+      o.progress = false;
+      set_write_trajectory(&o, trajectories);
+      run_scenario(s, o);
+    } catch (const NonFiniteError& e) {
+      record_failure(run_dir, std::string("non-finite state: ") + e.what(), &s);
+      ::_exit(0);
+    } catch (const std::exception& e) {
+      record_failure(run_dir, std::string("error: ") + e.what(), &s);
+      ::_exit(0);
+    }
+    if (!trajectories) {
+      std::error_code ec;
+      fs::remove(fs::path(run_dir) / "trajectory.csv", ec);
+      fs::remove(fs::path(run_dir) / "predicted_paths.csv", ec);
+    }
+  } catch (...) {
+    ::_exit(98);
+  }
+  ::_exit(0);
+}
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long long t = std::llround(s);
+  char buf[32];
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60)
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", t / 60, t % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%llds", t);
+  return buf;
+}
+
+// Runs done, failed and the time left, on stderr: a bar redrawn in place (a
+// terminal) or a line every tenth of the batch and at least once a minute (a log).
+class BatchProgress {
+ public:
+  BatchProgress(ProgressStyle style, int share, int done_before, int failed_before)
+      : style_(style), share_(share), done_before_(done_before), failed_before_(failed_before),
+        start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+  // `force`: redraw the bar now; `is_last`: the last report.
+  void update(int ran, int failed, int running, bool force, bool is_last = false) {
+    if (style_ == ProgressStyle::None) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const int done = done_before_ + ran;
+    const int remaining = share_ - done;
+    const double left = ran > 0 ? elapsed / ran * remaining : NAN;
+    if (style_ == ProgressStyle::Bar) {
+      if (!force && now - last_ < std::chrono::milliseconds(250)) return;
+      last_ = now;
+      const int width = 24;
+      const int filled = share_ > 0 ? static_cast<int>(static_cast<long long>(width) * done / share_) : width;
+      std::fprintf(stderr, "\r  [%s%s] %d/%d runs, %d failed, %d running, %s elapsed, %s left   ",
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done,
+                   share_, failed_before_ + failed, running, format_duration(elapsed).c_str(),
+                   remaining == 0 ? "0s" : format_duration(left).c_str());
+      std::fflush(stderr);
+    } else {
+      const int tenth = share_ > 0 ? 10 * done / share_ : 10;
+      const bool due = is_last || tenth != last_tenth_ ||
+                       (done != last_done_ && now - last_ >= std::chrono::seconds(60));
+      if (!due || done == last_done_) return;
+      last_tenth_ = tenth;
+      last_done_ = done;
+      last_ = now;
+      std::fprintf(stderr, "skyherd batch: %d/%d runs, %d failed, %s elapsed, %s left\n", done,
+                   share_, failed_before_ + failed, format_duration(elapsed).c_str(),
+                   remaining == 0 ? "0s" : format_duration(left).c_str());
+      std::fflush(stderr);
+    }
+  }
+
+  void done(int ran, int failed) {
+    update(ran, failed, 0, true, true);
+    if (style_ == ProgressStyle::Bar) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  ProgressStyle style_;
+  int share_, done_before_, failed_before_;
+  std::chrono::steady_clock::time_point start_, last_;
+  int last_tenth_ = -1;
+  int last_done_ = -1;
+};
+
+struct Child {
+  pid_t pid = -1;
+  size_t run = 0;
+  std::chrono::steady_clock::time_point start;
+  bool over_limit = false;
+};
+
+// Kills and reaps the children still running when the scheduler leaves by an
+// exception.
+struct ChildGuard {
+  std::vector<Child>* children;
+  ~ChildGuard() {
+    for (const Child& c : *children) {
+      ::kill(c.pid, SIGKILL);
+      int status = 0;
+      ::waitpid(c.pid, &status, 0);
+    }
+  }
+};
+
+// Why a child left no result, for error.txt.
+std::string exit_reason(int status, bool over_limit, double limit_s) {
+  if (over_limit)
+    return "wall-clock limit: the run took longer than " + format_number(limit_s) +
+           " s and was stopped";
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "crashed: the run process was killed by signal " + std::to_string(sig) + " (" +
+           strsignal(sig) + ")";
+  }
+  if (WIFEXITED(status))
+    return "error: the run process exited with status " + std::to_string(WEXITSTATUS(status)) +
+           " without a result";
+  return "error: the run process ended without a result";
+}
+
+}  // namespace
+
+BatchResult run_batch(const BatchOptions& opt) {
+  const Sweep sw = load_sweep(opt.sweep_path);
+  const std::vector<SweepRun> runs = expand_sweep(sw);
+  const std::string manifest = sweep_manifest(sw, runs);
+  const bool trajectories = opt.trajectories.value_or(sw.trajectories);
+  int jobs = opt.jobs;
+  if (jobs <= 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+
+  const fs::path out = fs::absolute(opt.out_dir).lexically_normal();
+  fs::create_directories(out);
+  const DirLock lock(out.string());
+  const fs::path manifest_path = out / "sweep.json";
+  if (fs::exists(manifest_path)) {
+    const std::string old = read_text(manifest_path);
+    if (old != manifest)
+      throw InputError(opt.out_dir + ": holds a batch of another sweep (its sweep.json differs in '" +
+                       first_difference(old, manifest) +
+                       "'); give another --out, or delete the directory to start over");
+  } else {
+    write_file_atomic(manifest_path.string(), manifest);
+  }
+  const fs::path runs_dir = out / "runs";
+  fs::create_directories(runs_dir);
+  remove_stale_temporaries(runs_dir.string());
+
+  BatchResult res;
+  res.total = static_cast<int>(runs.size());
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (static_cast<int>(i % static_cast<size_t>(opt.shard.count)) != opt.shard.index) continue;
+    ++res.share;
+    const fs::path d = runs_dir / runs[i].id;
+    if (run_complete(d.string())) {
+      ++res.already_done;
+      if (fs::exists(d / "error.txt")) ++res.failed;
+    } else {
+      pending.push_back(i);
+    }
+  }
+
+  BatchProgress progress(opt.progress, res.share, res.already_done, res.failed);
+  const int failed_before = res.failed;
+  int failed_now = 0;
+  std::vector<Child> children;
+  const ChildGuard guard{&children};
+  const pid_t self = ::getpid();
+  size_t next = 0;
+  progress.update(0, 0, 0, true);
+  while (next < pending.size() || !children.empty()) {
+    while (static_cast<int>(children.size()) < jobs && next < pending.size()) {
+      const size_t i = pending[next++];
+      const std::string run_dir = (runs_dir / runs[i].id).string();
+      std::fflush(stdout);
+      std::fflush(stderr);
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+      if (pid == 0) child_main(sw, runs[i], run_dir, trajectories, self, lock.fd());
+      children.push_back({pid, i, std::chrono::steady_clock::now(), false});
+    }
+    bool reaped = false;
+    for (size_t c = 0; c < children.size();) {
+      Child& ch = children[c];
+      int status = 0;
+      const pid_t w = ::waitpid(ch.pid, &status, WNOHANG);
+      if (w == 0) {
+        const double age =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - ch.start).count();
+        if (sw.wall_limit_s > 0 && !ch.over_limit && age > sw.wall_limit_s) {
+          ::kill(ch.pid, SIGKILL);
+          ch.over_limit = true;
+        }
+        ++c;
+        continue;
+      }
+      if (w < 0 && errno == EINTR) continue;
+      // Reaped (or lost: w < 0). Whatever the child left, the run is now done.
+      const SweepRun& r = runs[ch.run];
+      const fs::path d = runs_dir / r.id;
+      std::error_code ec;
+      for (const fs::directory_entry& e : fs::directory_iterator(runs_dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("." + r.id + ".tmp-", 0) == 0) fs::remove_all(e.path(), ec);
+      }
+      if (!run_complete(d.string())) {
+        fs::remove_all(d, ec);
+        record_failure(d.string(), exit_reason(w < 0 ? 0 : status, ch.over_limit, sw.wall_limit_s),
+                       nullptr);
+      }
+      if (fs::exists(d / "error.txt")) ++failed_now;
+      ++res.ran;
+      children.erase(children.begin() + static_cast<long>(c));
+      reaped = true;
+    }
+    progress.update(res.ran, failed_now, static_cast<int>(children.size()), reaped);
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  progress.done(res.ran, failed_now);
+  res.failed = failed_before + failed_now;
+  const ReportResult rep = write_reports(out.string(), opt.plots);
+  res.plot_note = rep.plot_note;
+  return res;
+}
+
+}  // namespace skyherd

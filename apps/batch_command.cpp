@@ -1,0 +1,154 @@
+#include "apps/batch_command.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "apps/batch.hpp"
+#include "apps/merge.hpp"
+#include "core/errors.hpp"
+#include "scenarios/sweep_io.hpp"
+
+namespace skyherd {
+
+namespace {
+
+struct BatchArgs {
+  std::string sweep;
+  std::string out;
+  int jobs = 1;
+  std::string shard;
+  bool shard_from_slurm = false;
+  bool trajectories = false;
+  bool no_trajectories = false;
+  bool no_plots = false;
+  bool quiet = false;
+  bool dry_run = false;
+};
+
+struct MergeArgs {
+  std::vector<std::string> inputs;
+  std::string out;
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+ProgressStyle progress_style(bool quiet) {
+  if (quiet) return ProgressStyle::None;
+  return isatty(STDERR_FILENO) ? ProgressStyle::Bar : ProgressStyle::Lines;
+}
+
+template <class F>
+int guarded(const char* what, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const IncompleteBatchError& e) {
+    std::cerr << "skyherd " << what << ": " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "skyherd " << what << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int do_batch(const BatchArgs& a) {
+  return guarded("batch", [&] {
+    BatchOptions o;
+    o.sweep_path = a.sweep;
+    o.out_dir = a.out;
+    o.jobs = a.jobs;
+    if (!a.shard.empty() && a.shard_from_slurm)
+      throw InputError("--shard and --shard-from-slurm: give one of them");
+    if (!a.shard.empty()) o.shard = parse_shard(a.shard);
+    if (a.shard_from_slurm) o.shard = shard_from_slurm([](const char* n) { return std::getenv(n); });
+    if (a.trajectories && a.no_trajectories)
+      throw InputError("--trajectories and --no-trajectories: give one of them");
+    if (a.trajectories) o.trajectories = true;
+    if (a.no_trajectories) o.trajectories = false;
+    o.plots = !a.no_plots;
+    o.progress = progress_style(a.quiet);
+    if (a.dry_run) {
+      const Sweep sw = load_sweep(a.sweep);
+      const std::vector<SweepRun> runs = expand_sweep(sw);
+      int share = 0;
+      for (const SweepRun& r : runs)
+        if (r.index % o.shard.count == o.shard.index) ++share;
+      std::cout << "sweep " << sw.name << ": " << runs.size() << " runs";
+      if (o.shard.count > 1) std::cout << ", " << share << " in shard " << o.shard.index << "/" << o.shard.count;
+      std::cout << " (checked; nothing run)\n";
+      return 0;
+    }
+    const BatchResult r = run_batch(o);
+    std::cout << "batch: " << r.total << " runs";
+    if (o.shard.count > 1)
+      std::cout << ", shard " << o.shard.index << "/" << o.shard.count << ": " << r.share << " of them";
+    std::cout << "; " << r.ran << " run now, " << r.already_done << " already done, " << r.failed
+              << " failed\n"
+              << "outputs: " << a.out << " (results.csv, summary.csv, summary.md, plots/, runs/)\n";
+    if (!r.plot_note.empty() && !a.no_plots) std::cerr << "skyherd batch: " << r.plot_note << "\n";
+    return 0;
+  });
+}
+
+int do_merge(const MergeArgs& a) {
+  return guarded("merge", [&] {
+    MergeOptions o;
+    o.inputs = a.inputs;
+    o.out_dir = a.out;
+    o.plots = !a.no_plots;
+    const MergeResult r = merge_batches(o);
+    std::cout << "merge: " << r.total << " runs from " << a.inputs.size() << " directories ("
+              << r.copied << " linked now, " << r.present << " already there, " << r.failed
+              << " failed)\n"
+              << "outputs: " << a.out << " (results.csv, summary.csv, summary.md, plots/, runs/)\n";
+    if (!r.plot_note.empty() && !a.no_plots) std::cerr << "skyherd merge: " << r.plot_note << "\n";
+    return 0;
+  });
+}
+
+}  // namespace
+
+void add_batch_commands(CLI::App& app, std::function<int()>* action) {
+  auto b = std::make_shared<BatchArgs>();
+  CLI::App* batch = app.add_subcommand(
+      "batch",
+      "Run a sweep (base scenario x seeds x axes) and write per-run results and summaries; "
+      "resumable, shardable (docs/batch.md)");
+  batch->add_option("sweep", b->sweep, "Sweep YAML file (e.g. sweeps/controllers_vs_n.yaml)")->required();
+  batch->add_option("--out", b->out,
+                    "Batch directory: runs/<id>/, results.csv, summary.csv, summary.md, plots/. "
+                    "Run again with the same command to finish an interrupted batch.")
+      ->required();
+  batch->add_option("-j,--jobs", b->jobs, "Runs at once, each in its own process (0: one per core)")
+      ->capture_default_str();
+  batch->add_option("--shard", b->shard, "Run only the runs with index % N == I (I/N, 0-based); "
+                                         "combine the shards with skyherd merge");
+  batch->add_flag("--shard-from-slurm", b->shard_from_slurm,
+                  "Take the shard from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT "
+                  "(sbatch --array; docs/slurm.md)");
+  batch->add_flag("--trajectories", b->trajectories, "Keep each run's trajectory.csv (default: the sweep's trajectories key, false)");
+  batch->add_flag("--no-trajectories", b->no_trajectories, "Do not keep trajectories, whatever the sweep says");
+  batch->add_flag("--no-plots", b->no_plots, "Do not run gnuplot");
+  batch->add_flag("-q,--quiet", b->quiet, "No progress on stderr");
+  batch->add_flag("--dry-run", b->dry_run, "Check the sweep file and count its runs; run nothing, write nothing");
+  batch->callback([b, action] { *action = [b] { return do_batch(*b); }; });
+
+  auto m = std::make_shared<MergeArgs>();
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Combine the directories of the shards of a sweep into one batch directory (docs/batch.md)");
+  merge->add_option("dirs", m->inputs, "Batch directories of the shards (skyherd batch --shard ... --out DIR)")
+      ->required();
+  merge->add_option("--out", m->out, "Merged batch directory (may be one being filled by earlier merges)")
+      ->required();
+  merge->add_flag("--no-plots", m->no_plots, "Do not run gnuplot");
+  merge->add_flag("-q,--quiet", m->quiet, "Nothing on stderr but errors");
+  merge->callback([m, action] { *action = [m] { return do_merge(*m); }; });
+}
+
+}  // namespace skyherd

@@ -1,0 +1,209 @@
+#include "apps/render_command.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "core/errors.hpp"
+#include "render/plots.hpp"
+#include "render/render_error.hpp"
+#include "render/run_reader.hpp"
+#include "render/run_renderer.hpp"
+#include "scenarios/scenario_io.hpp"
+
+namespace skyherd {
+
+namespace {
+
+// The navigator's name as the scenario spells it (navigator.type).
+std::string navigator_name(const Scenario& s) { return make_navigator(s)->name(); }
+
+bool is_dir(const std::string& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+// A progress line on stderr, at most 5 times a second.
+class Progress {
+ public:
+  explicit Progress(bool on) : on_(on) {}
+  void update(std::int64_t frame, double t_s) {
+    if (!on_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    std::fprintf(stderr, "\r  rendering frame %lld  t = %.1f s   ", static_cast<long long>(frame), t_s);
+  }
+  void done() {
+    if (on_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+SceneInfo scene_info_of(const Scenario& s) {
+  SceneInfo i;
+  i.n_sheep = s.sheep.count;
+  i.goal_m = s.goal_m;
+  i.goal_radius_m = s.goal_radius_m;
+  i.r_indiv_m = s.r_indiv_m;
+  i.r_safe_m = s.r_safe_m;
+  i.sheep_sensing_radius_m = s.sheep.sensing_radius_m;
+  i.navigator_sensing_radius_m = s.navigator.sensing_radius_m;
+  i.navigator_type = navigator_name(s);
+  return i;
+}
+
+RenderSettings render_settings_for(const Scenario& s, const std::vector<std::string>& render_sets) {
+  (void)s;  // once the schema has render.* rows: start from s.render instead of the defaults
+  return render_settings_with(RenderSettings{}, render_sets);
+}
+
+std::vector<std::string> render_run_outputs(const std::string& run_dir, const Scenario& s,
+                                            const RenderRunOptions& opt) {
+  std::vector<std::string> written;
+  const SceneInfo info = scene_info_of(s);
+  if (opt.video || opt.frames || opt.still_s) {
+    RenderOutputs out;
+    if (opt.video) out.video_path = run_dir + "/" + opt.video_name;
+    if (opt.frames) out.frames_dir = run_dir + "/" + opt.frames_dir;
+    if (opt.still_s) {
+      out.still_path = run_dir + "/" + opt.still_name;
+      out.still_at_s = *opt.still_s;
+    }
+    Progress progress(opt.progress);
+    if (opt.video || opt.frames)
+      out.on_frame = [&](const FrameData& f, const ImageView&) { progress.update(f.index, f.t_s); };
+    render_recorded_run(run_dir, info, opt.settings, out);
+    progress.done();
+    if (opt.video) written.push_back(out.video_path);
+    if (opt.frames) written.push_back(out.frames_dir + "/");
+    if (opt.still_s) written.push_back(out.still_path);
+  }
+  if (opt.plots)
+    for (const std::string& p : make_plots(run_dir, info)) written.push_back(p);
+  return written;
+}
+
+int run_render_command(const RenderCommandArgs& a) {
+  if (!is_dir(a.run_dir)) throw InputError(a.run_dir + ": no such run directory");
+  const std::string yaml = a.run_dir + "/scenario.yaml";
+  if (::access(yaml.c_str(), R_OK) != 0)
+    throw InputError(yaml + ": missing (a run directory written by `skyherd run` has it)");
+  const Scenario s = load_scenario(yaml);
+  std::vector<std::string> sets = a.sets;
+  const std::vector<std::string> render_sets = take_render_overrides(&sets);
+  if (!sets.empty())
+    throw InputError("--set " + sets.front() +
+                     ": only render.* keys can be set when re-rendering a recorded run (the simulation is not "
+                     "run again)");
+  std::vector<std::string> all = render_sets;
+  if (a.camera) all.insert(all.begin(), "render.camera=" + *a.camera);
+  if (a.out_name.empty() || a.out_name.find('/') != std::string::npos)
+    throw InputError("--out-name " + a.out_name + ": expected a plain file name without '/'");
+  RenderRunOptions opt;
+  opt.settings = render_settings_for(s, all);
+  opt.video = a.video && !a.still_s;
+  opt.frames = a.frames;
+  opt.plots = a.plots && !a.still_s;
+  opt.still_s = a.still_s;
+  opt.still_name = a.out_name == "video" ? "still.png" : a.out_name + ".png";
+  opt.video_name = a.out_name + ".mp4";
+  opt.frames_dir = a.out_name == "video" ? "frames" : a.out_name + "_frames";
+  opt.progress = !a.quiet && isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::string> written = render_run_outputs(a.run_dir, s, opt);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "rendered " << a.run_dir << " in " << secs << " s (" << opt.settings.width << "x"
+            << opt.settings.height << ", " << opt.settings.fps << " fps, " << opt.settings.playback
+            << " simulated s per video s, " << camera_type_name(opt.settings.camera) << " camera):\n";
+  for (const std::string& w : written) std::cout << "  " << w << "\n";
+  return 0;
+}
+
+// ------------------------------------------------------------------ LiveVideo
+
+LiveVideo::LiveVideo(const Scenario& s, const RenderSettings& rs, const std::string& video_path,
+                     const std::string& frames_dir)
+    : dt_s_(s.dt_s) {
+  guarded([&] {
+    RenderOutputs out;
+    out.video_path = video_path;
+    out.frames_dir = frames_dir;
+    out.on_frame = [this](const FrameData& f, const ImageView& im) {
+      ++frames_;
+      if (callback_) callback_(f, im);
+    };
+    renderer_ = std::make_unique<RunRenderer>(scene_info_of(s), rs, out);
+  });
+}
+
+LiveVideo::~LiveVideo() = default;
+
+void LiveVideo::set_frame_callback(std::function<void(const FrameData&, const ImageView&)> f) {
+  callback_ = std::move(f);
+}
+
+template <class F>
+void LiveVideo::guarded(F&& f) {
+  if (!error_.empty() || finished_) return;
+  try {
+    f();
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    renderer_.reset();  // stops ffmpeg, removes the partial video
+  }
+}
+
+void LiveVideo::observe_step(std::int64_t step, double t_s, const NavigatorStatus& status, const ContactLog& contacts) {
+  guarded([&] {
+    FrameDataBuilder& b = renderer_->builder();
+    // The records NavigatorLog writes (clusters.csv, predicted_paths.csv) ...
+    if (status.replans != last_replans_) {
+      last_replans_ = status.replans;
+      const size_t n = std::min(status.cluster_of_sheep.size(), status.observed_ids.size());
+      b.add_clusters(step, t_s, std::vector<int>(status.observed_ids.begin(), status.observed_ids.begin() + n),
+                     std::vector<int>(status.cluster_of_sheep.begin(), status.cluster_of_sheep.begin() + n));
+      b.add_predicted_path(step, t_s, status.predicted_path_m);
+    }
+    // ... the runner's mode_change events (their detail, parsed as when read back) ...
+    if (status.mode != last_mode_) {
+      const std::string detail =
+          last_mode_ + "->" + status.mode + (status.mode_detail.empty() ? "" : " " + status.mode_detail);
+      b.add_mode(step, static_cast<double>(step) * dt_s_, mode_from_change_detail(detail));
+      last_mode_ = status.mode;
+    }
+    // ... and the begin of every contact event (events.csv).
+    const std::vector<ContactEvent>& ev = contacts.events();
+    for (; contacts_seen_ < ev.size(); ++contacts_seen_) {
+      const std::int64_t begin = ev[contacts_seen_].begin_step;
+      b.add_contact_begin(begin, static_cast<double>(begin) * dt_s_);
+    }
+  });
+}
+
+void LiveVideo::add_sample(const WorldState& st, double t_s) {
+  guarded([&] {
+    Sample s;
+    s.step = st.step;
+    s.t_s = t_s;
+    s.p_m = st.p_m;
+    renderer_->builder().add_sample(s);
+  });
+}
+
+std::string LiveVideo::finish() {
+  guarded([&] { renderer_->finish(); });
+  finished_ = true;
+  renderer_.reset();
+  return error_;
+}
+
+}  // namespace skyherd

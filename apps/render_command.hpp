@@ -1,0 +1,122 @@
+#pragma once
+// `skyherd render RUN_DIR` and what `skyherd run --video` needs: the glue
+// between the run (Scenario, WorldState, NavigatorStatus, ContactLog) and the
+// renderer's plain records (render/frame_data.hpp). The renderer never sees
+// simulation types; this file is the only place they meet.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controllers/navigator.hpp"
+#include "core/scenario.hpp"
+#include "core/state.hpp"
+#include "engine/physics_world.hpp"
+#include "render/frame_data.hpp"
+#include "render/image.hpp"
+#include "render/render_settings.hpp"
+
+namespace skyherd {
+
+class RunRenderer;
+
+// The renderer's view of a scenario.
+SceneInfo scene_info_of(const Scenario& s);
+
+// The render settings of a run: the scenario's (defaults until the schema
+// has a `render:` block) with `render.key=value` assignments applied and
+// checked. Throws InputError.
+RenderSettings render_settings_for(const Scenario& s, const std::vector<std::string>& render_sets);
+
+// --- skyherd render RUN_DIR ------------------------------------------------
+
+struct RenderCommandArgs {
+  std::string run_dir;
+  std::optional<std::string> camera;  // fixed | follow | orbit (same as --set render.camera=...)
+  std::vector<std::string> sets;      // render.key=value, repeatable
+  bool frames = false;                // also RUN_DIR/frames/NNNNNN.png
+  std::string out_name = "video";     // RUN_DIR/NAME.mp4 (frames: RUN_DIR/NAME_frames/ unless NAME is video)
+  bool video = true;                  // false: --no-video
+  bool plots = true;                  // false: --no-plots
+  std::optional<double> still_s;      // --still T: only RUN_DIR/NAME.png, the frame at T seconds
+  bool quiet = false;
+};
+
+// Renders a recorded run: the video (and frames) from its trajectory.csv and
+// scenario.yaml, and the figures. Prints what it wrote on stdout. Throws
+// InputError (bad arguments or run files: exit 2) and RenderError (ffmpeg or
+// gnuplot missing or failing, no GL context: exit 1).
+int run_render_command(const RenderCommandArgs& args);
+
+// --- after a run -------------------------------------------------------------
+
+struct RenderRunOptions {
+  RenderSettings settings;
+  bool video = false;                  // render RUN_DIR/<video_name> from the recorded run
+  bool frames = false;                 // RUN_DIR/<frames_dir>/NNNNNN.png
+  bool plots = true;                   // the four figures
+  std::string video_name = "video.mp4";
+  std::string frames_dir = "frames";
+  std::optional<double> still_s;       // one PNG at this simulated time ...
+  std::string still_name = "still.png";  // ... named so
+  bool progress = false;               // progress line on stderr
+};
+
+// Renders the outputs of a finished run directory. Returns the files written.
+// Throws RenderError / InputError; the run's data files are never touched.
+std::vector<std::string> render_run_outputs(const std::string& run_dir, const Scenario& s,
+                                            const RenderRunOptions& opt);
+
+// --- during a run (skyherd run --video) ---------------------------------------
+
+// Renders while the run simulates. Feeds the renderer the same records the
+// run writes to its files, in the same order, so the frames equal those of
+// `skyherd render` on the finished run directory, bit for bit.
+//
+//   LiveVideo video(s, rs, dir.file("video.mp4"));    // before the step loop
+//   per step, after contacts.observe() and nav_log.observe():
+//     video.observe_step(st.step, sim.time_s(), status, contacts);
+//   wherever traj.write(st, t, a) is called (both places):
+//     video.add_sample(st, t);
+//   after the loop, before dir.commit():
+//     const std::string video_error = video.finish();
+//
+// Never throws: a failure (ffmpeg missing or dying, no GL context) stops the
+// rendering, is kept, and finish() returns its message ("" when all went
+// well); the partial video is removed. The simulation and its data files are
+// not affected by it.
+class LiveVideo {
+ public:
+  LiveVideo(const Scenario& s, const RenderSettings& rs, const std::string& video_path,
+            const std::string& frames_dir = "");
+  ~LiveVideo();
+  LiveVideo(const LiveVideo&) = delete;
+  LiveVideo& operator=(const LiveVideo&) = delete;
+
+  void observe_step(std::int64_t step, double t_s, const NavigatorStatus& status, const ContactLog& contacts);
+  void add_sample(const WorldState& st, double t_s);
+  std::string finish();
+  bool ok() const { return error_.empty(); }
+  std::int64_t frames() const { return frames_; }
+
+  // Tests: called with every frame's data and pixels.
+  void set_frame_callback(std::function<void(const FrameData&, const ImageView&)> f);
+
+ private:
+  template <class F>
+  void guarded(F&& f);
+
+  std::unique_ptr<RunRenderer> renderer_;
+  std::function<void(const FrameData&, const ImageView&)> callback_;
+  std::string error_;
+  bool finished_ = false;
+  std::int64_t frames_ = 0;
+  std::int64_t last_replans_ = -1;  // as NavigatorLog
+  std::string last_mode_;           // as the runner's mode_change events
+  size_t contacts_seen_ = 0;
+  double dt_s_ = 0;                 // events.csv times are step * dt
+};
+
+}  // namespace skyherd

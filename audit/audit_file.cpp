@@ -1,0 +1,443 @@
+#include "audit/audit_file.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/errors.hpp"
+#include "core/number_format.hpp"
+#include "scenarios/scenario_io.hpp"
+
+namespace skyherd {
+
+namespace {
+
+double* cap_field(MotionLimits* l, int cap) {
+  switch (cap) {
+    case kVMaxHor: return &l->v_max_hor_mps;
+    case kVMaxUp: return &l->v_max_up_mps;
+    case kVMaxDown: return &l->v_max_down_mps;
+    case kAMaxHor: return &l->a_max_hor_mps2;
+    case kAMaxUp: return &l->a_max_up_mps2;
+    default: return &l->a_max_down_mps2;
+  }
+}
+
+const char* role_flag(int role) { return role == 0 ? "sheep" : "navigator"; }
+
+[[noreturn]] void bad(const std::string& what) { throw InputError("skyherd audit: " + what); }
+
+}  // namespace
+
+const char* cap_flag_suffix(int cap) {
+  static const char* const names[kCapCount] = {"v-max-hor", "v-max-up", "v-max-down",
+                                               "a-max-hor", "a-max-up", "a-max-down"};
+  return names[cap];
+}
+
+AuditConfig audit_config_for(const Scenario& s) {
+  AuditConfig c;
+  c.r_indiv_m = s.r_indiv_m;
+  c.r_safe_m = s.r_safe_m;
+  c.altitude_floor_m = s.altitude_floor_m;
+  c.sheep_limits = s.sheep.limits;
+  c.navigator_limits = s.navigator.limits;
+  return c;
+}
+
+AuditPlan plan_audit(const AuditSettings& s) {
+  AuditPlan plan;
+  AuditConfig& c = plan.config;
+  bool have_ri = false, have_rs = false;
+  if (!s.scenario.empty()) {
+    const Scenario sc = load_scenario(s.scenario);
+    c = audit_config_for(sc);
+    have_ri = have_rs = true;
+    plan.read.navigator_id = sc.sheep.count;
+    plan.read.navigator_id_source = "the navigator of " + s.scenario + ": agent sheep.count = " +
+                                    std::to_string(sc.sheep.count);
+  }
+  if (s.r_indiv_m) {
+    if (!(std::isfinite(*s.r_indiv_m) && *s.r_indiv_m > 0)) bad("--r-indiv must be > 0");
+    c.r_indiv_m = *s.r_indiv_m;
+    have_ri = true;
+  }
+  if (s.r_safe_m) {
+    if (!(std::isfinite(*s.r_safe_m) && *s.r_safe_m > 0)) bad("--r-safe must be > 0");
+    c.r_safe_m = *s.r_safe_m;
+    have_rs = true;
+  }
+  if (!have_ri) bad("no body radius: give --scenario SCENARIO.yaml or --r-indiv M");
+  if (!have_rs) bad("no safety radius: give --scenario SCENARIO.yaml or --r-safe M");
+  if (!(c.r_safe_m >= c.r_indiv_m))
+    bad("r_safe (" + format_number(c.r_safe_m) + " m) must be >= r_indiv (" + format_number(c.r_indiv_m) + " m)");
+  if (s.altitude_floor_m) {
+    if (!std::isfinite(*s.altitude_floor_m)) bad("--altitude-floor must be finite");
+    c.altitude_floor_m = *s.altitude_floor_m;
+  }
+  for (int role = 0; role < 2; ++role)
+    for (int cap = 0; cap < kCapCount; ++cap) {
+      const std::optional<double>& v = s.caps[role][cap];
+      if (!v) continue;
+      if (!(*v >= 0)) bad(std::string("--") + role_flag(role) + "-" + cap_flag_suffix(cap) + " must be >= 0");
+      *cap_field(role == 0 ? &c.sheep_limits : &c.navigator_limits, cap) = *v;
+    }
+  if (!(std::isfinite(s.cap_tolerance_rel) && s.cap_tolerance_rel >= 0)) bad("--cap-tolerance must be >= 0");
+  if (!(std::isfinite(s.cap_tolerance_abs) && s.cap_tolerance_abs >= 0)) bad("--cap-tolerance-abs must be >= 0");
+  c.cap_tolerance_rel = s.cap_tolerance_rel;
+  c.cap_tolerance_abs = s.cap_tolerance_abs;
+  if (s.closest_pairs < 0) bad("--closest-pairs must be >= 0");
+  c.closest_pairs = s.closest_pairs;
+  if (s.max_events < 0) bad("--max-events must be >= 0");
+  c.max_events = static_cast<std::size_t>(s.max_events);
+  if (s.navigator_id) {
+    if (*s.navigator_id < 0) bad("--navigator-id must be >= 0");
+    plan.read.navigator_id = *s.navigator_id;
+    plan.read.navigator_id_source = "--navigator-id";
+  }
+  validate(c);  // cannot fail after the checks above
+  return plan;
+}
+
+AuditReport audit_trajectory_file(const std::string& path, const AuditPlan& plan) {
+  TrajectoryReader reader(path, plan.read);
+  Auditor auditor(plan.config);
+  double t = 0;
+  std::vector<AgentSample> agents;
+  while (reader.next(&t, &agents)) {
+    try {
+      auditor.add_sample(t, agents);
+    } catch (const std::invalid_argument& e) {  // the reader checks all of it first
+      throw InputError(path + ": " + e.what());
+    }
+  }
+  AuditReport r = auditor.finish();
+  r.input = path;
+  return r;
+}
+
+// ----------------------------------------------------------------- audit.json
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json num_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json limits_json(const MotionLimits& l) {
+  json j;
+  j["v_max_hor_mps"] = num_or_null(l.v_max_hor_mps);
+  j["v_max_up_mps"] = num_or_null(l.v_max_up_mps);
+  j["v_max_down_mps"] = num_or_null(l.v_max_down_mps);
+  j["a_max_hor_mps2"] = num_or_null(l.a_max_hor_mps2);
+  j["a_max_up_mps2"] = num_or_null(l.a_max_up_mps2);
+  j["a_max_down_mps2"] = num_or_null(l.a_max_down_mps2);
+  return j;
+}
+
+bool any_checked(const MotionLimits& l, bool accel) {
+  const double b[3] = {accel ? l.a_max_hor_mps2 : l.v_max_hor_mps, accel ? l.a_max_up_mps2 : l.v_max_up_mps,
+                       accel ? l.a_max_down_mps2 : l.v_max_down_mps};
+  return std::isfinite(b[0]) || std::isfinite(b[1]) || std::isfinite(b[2]);
+}
+
+json agents_json(int a, int b) {
+  json j = json::array();
+  j.push_back(a);
+  if (b != kGround) j.push_back(b);
+  return j;
+}
+
+json by_pair_json(const CheckResult& c) {
+  json j;
+  for (int k = 0; k < kPairKinds; ++k) j[pair_kind_name(static_cast<PairKind>(k))] = c.events_by_pair[k];
+  return j;
+}
+
+json pair_check_json(const CheckResult& c, bool between, bool contact) {
+  json j;
+  j["count"] = c.count;
+  j["events"] = c.events;
+  j["events_by_pair"] = by_pair_json(c);
+  if (c.count == 0) {
+    j["worst"] = nullptr;
+    return j;
+  }
+  json w;
+  w["t_s"] = c.worst.t_s;
+  if (between) w["interval_s"] = json::array({c.worst.interval_start_s, c.worst.interval_end_s});
+  w["agents"] = agents_json(c.worst.a, c.worst.b);
+  w["pair"] = c.worst.component;
+  w["distance_m"] = c.worst.value;
+  w["threshold_m"] = c.worst.limit;
+  if (contact) w["depth_m"] = c.worst.depth_m;
+  j["worst"] = w;
+  return j;
+}
+
+json cap_check_json(const CheckResult& c, bool checked, const char* unit) {
+  json j;
+  j["checked"] = checked;
+  j["count"] = c.count;
+  if (c.count == 0) {
+    j["worst"] = nullptr;
+    return j;
+  }
+  json w;
+  w["t_s"] = c.worst.t_s;
+  w["agent"] = c.worst.a;
+  w["component"] = c.worst.component;
+  w[std::string("value_") + unit] = c.worst.value;
+  w[std::string("cap_") + unit] = c.worst.limit;
+  j["worst"] = w;
+  return j;
+}
+
+json event_json(const AuditEvent& e) {
+  json j;
+  j["kind"] = event_kind_name(e.kind);
+  j["pair"] = pair_kind_name(e.pair);
+  j["agents"] = agents_json(e.a, e.b);
+  j["start_s"] = e.t_start_s;
+  j["end_s"] = e.t_end_s;
+  j["samples"] = e.samples;
+  j["min_distance_m"] = e.min_distance_m;
+  j["t_min_s"] = e.t_min_s;
+  j["max_depth_m"] = e.max_depth_m;
+  j["open_at_end"] = e.open_at_end;
+  if (e.kind == EventKind::ContactBetweenSamples || e.kind == EventKind::NearMissBetweenSamples)
+    j["interval_s"] = json::array({e.interval_start_s, e.interval_end_s});
+  return j;
+}
+
+}  // namespace
+
+std::string audit_json(const AuditReport& r) {
+  const AuditConfig& c = r.config;
+  json j;
+  j["input"] = r.input;
+  j["clean"] = r.clean();
+  j["violations"] = r.violations();
+  j["samples"] = r.samples;
+  j["agents"] = r.agents;
+  j["sheep"] = r.sheep;
+  j["navigators"] = r.navigators;
+  j["t_start_s"] = r.t_start_s;
+  j["t_end_s"] = r.t_end_s;
+  j["velocity_source"] = r.velocity_given ? "columns" : "finite differences";
+  j["acceleration_source"] = r.acceleration_given ? "columns" : "finite differences";
+  json cfg;
+  cfg["r_indiv_m"] = c.r_indiv_m;
+  cfg["r_safe_m"] = c.r_safe_m;
+  cfg["contact_distance_m"] = 2 * c.r_indiv_m;
+  cfg["near_miss_distance_m"] = 2 * c.r_safe_m;
+  cfg["altitude_floor_m"] = num_or_null(c.altitude_floor_m);
+  cfg["sheep_limits"] = limits_json(c.sheep_limits);
+  cfg["navigator_limits"] = limits_json(c.navigator_limits);
+  cfg["cap_tolerance"] = {{"relative", c.cap_tolerance_rel}, {"absolute", c.cap_tolerance_abs}};
+  cfg["closest_pairs"] = c.closest_pairs;
+  cfg["max_events"] = c.max_events;
+  j["config"] = cfg;
+
+  json ch;
+  ch["contacts"] = pair_check_json(r.contacts, false, true);
+  ch["near_misses"] = pair_check_json(r.near_misses, false, false);
+  ch["contacts_between_samples"] = pair_check_json(r.contacts_between, true, true);
+  ch["near_misses_between_samples"] = pair_check_json(r.near_misses_between, true, false);
+  const bool v_checked = any_checked(c.sheep_limits, false) || any_checked(c.navigator_limits, false);
+  const bool a_checked = any_checked(c.sheep_limits, true) || any_checked(c.navigator_limits, true);
+  ch["speed"] = cap_check_json(r.speed, v_checked, "mps");
+  ch["acceleration"] = cap_check_json(r.acceleration, a_checked, "mps2");
+  {
+    json a;
+    a["checked"] = std::isfinite(c.altitude_floor_m);
+    a["count"] = r.altitude.count;
+    if (r.altitude.count == 0) {
+      a["worst"] = nullptr;
+    } else {
+      a["worst"] = {{"t_s", r.altitude.worst.t_s}, {"agent", r.altitude.worst.a},
+                    {"z_m", r.altitude.worst.value}, {"floor_m", r.altitude.worst.limit}};
+    }
+    ch["altitude"] = a;
+  }
+  j["checks"] = ch;
+
+  if (r.first_contact) {
+    const AuditEvent& e = *r.first_contact;
+    j["first_contact"] = {{"t_s", e.t_start_s},
+                          {"kind", event_kind_name(e.kind)},
+                          {"pair", pair_kind_name(e.pair)},
+                          {"agents", agents_json(e.a, e.b)}};
+  } else {
+    j["first_contact"] = nullptr;
+  }
+  j["min_distances"] = {{"sheep_sheep_m", num_or_null(r.min_sheep_sheep_m)},
+                        {"navigator_sheep_m", num_or_null(r.min_navigator_sheep_m)},
+                        {"altitude_m", num_or_null(r.min_altitude_m)}};
+  json cp = json::array();
+  for (const PairMinimum& p : r.closest_pairs)
+    cp.push_back({{"agents", agents_json(p.a, p.b)},
+                  {"pair", pair_kind_name(p.pair)},
+                  {"min_distance_m", p.min_distance_m},
+                  {"t_s", p.t_s}});
+  j["closest_pairs"] = cp;
+  json ev = json::array();
+  for (const AuditEvent& e : r.events) ev.push_back(event_json(e));
+  j["events"] = ev;
+  j["events_truncated"] = r.events_truncated;
+  return j.dump(2) + "\n";
+}
+
+// ------------------------------------------------------------------- audit.md
+
+namespace {
+
+std::string g(double x) {
+  if (std::isinf(x)) return x > 0 ? "none" : "-inf";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+std::string agents_text(int a, int b) {
+  return b == kGround ? std::to_string(a) + " / ground" : std::to_string(a) + " / " + std::to_string(b);
+}
+
+std::string cap_text(double x) { return std::isfinite(x) ? g(x) : "-"; }
+
+std::string worst_pair_text(const CheckResult& c, bool between, bool contact) {
+  if (c.count == 0) return "-";
+  const WorstCase& w = c.worst;
+  std::string s = "t = " + g(w.t_s) + " s";
+  if (between) s += " (between " + g(w.interval_start_s) + " and " + g(w.interval_end_s) + " s)";
+  s += ", agents " + agents_text(w.a, w.b) + " (" + w.component + "), " +
+       (w.b == kGround ? "z = " : "distance ") + g(w.value) + " m";
+  if (contact) s += ", penetration " + g(w.depth_m) + " m";
+  return s;
+}
+
+std::string worst_cap_text(const CheckResult& c, const char* unit) {
+  if (c.count == 0) return "-";
+  const WorstCase& w = c.worst;
+  return "t = " + g(w.t_s) + " s, agent " + std::to_string(w.a) + ", " + w.component + " " + g(w.value) +
+         " " + unit + " > cap " + g(w.limit) + " " + unit;
+}
+
+}  // namespace
+
+std::string audit_markdown(const AuditReport& r) {
+  const AuditConfig& c = r.config;
+  std::ostringstream o;
+  o << "# Collision-safety audit\n\n";
+  o << "Input: `" << r.input << "`: " << r.samples << " samples, t = " << g(r.t_start_s) << " to "
+    << g(r.t_end_s) << " s, " << r.agents << " agents (" << r.sheep << " sheep, " << r.navigators
+    << (r.navigators == 1 ? " navigator" : " navigators") << "). Velocities: " << (r.velocity_given ? "from the columns" : "finite differences of the positions")
+    << "; accelerations: "
+    << (r.acceleration_given ? "from the columns"
+                             : r.velocity_given ? "finite differences of the velocities"
+                                                : "second differences of the positions")
+    << ".\n\n";
+  if (r.clean()) {
+    o << "**Result: clean** (no contact, near miss, cap or altitude violation).\n\n";
+  } else {
+    o << "**Result: " << r.violations() << " violations.**\n\n";
+  }
+
+  o << "## Settings\n\n";
+  o << "| r_indiv | r_safe | contact below | near miss below | altitude floor | cap tolerance |\n";
+  o << "|---:|---:|---:|---:|---:|---|\n";
+  o << "| " << g(c.r_indiv_m) << " m | " << g(c.r_safe_m) << " m | " << g(2 * c.r_indiv_m) << " m | "
+    << g(2 * c.r_safe_m) << " m | "
+    << (std::isfinite(c.altitude_floor_m) ? g(c.altitude_floor_m) + " m" : std::string("not checked")) << " | "
+    << g(c.cap_tolerance_rel) << " relative + " << g(c.cap_tolerance_abs) << " absolute |\n\n";
+  o << "Caps (`-`: not checked):\n\n";
+  o << "| role | v_max_hor | v_max_up | v_max_down | a_max_hor | a_max_up | a_max_down |\n";
+  o << "|---|---:|---:|---:|---:|---:|---:|\n";
+  for (int role = 0; role < 2; ++role) {
+    const MotionLimits& l = role == 0 ? c.sheep_limits : c.navigator_limits;
+    o << "| " << (role == 0 ? "sheep" : "navigator") << " | " << cap_text(l.v_max_hor_mps) << " | "
+      << cap_text(l.v_max_up_mps) << " | " << cap_text(l.v_max_down_mps) << " | " << cap_text(l.a_max_hor_mps2)
+      << " | " << cap_text(l.a_max_up_mps2) << " | " << cap_text(l.a_max_down_mps2) << " |\n";
+  }
+  o << "\nSpeeds in m/s, accelerations in m/s^2.\n\n";
+
+  o << "## Checks\n\n";
+  o << "| check | count | events | worst |\n|---|---:|---:|---|\n";
+  auto by_pair = [](const CheckResult& x) {
+    std::string s;
+    for (int k = 0; k < kPairKinds; ++k)
+      if (x.events_by_pair[k]) {
+        if (!s.empty()) s += ", ";
+        s += std::to_string(x.events_by_pair[k]) + " " + pair_kind_name(static_cast<PairKind>(k));
+      }
+    return s.empty() ? std::string() : " (" + s + ")";
+  };
+  o << "| 1. contacts at samples | " << r.contacts.count << " | " << r.contacts.events << by_pair(r.contacts)
+    << " | " << worst_pair_text(r.contacts, false, true) << " |\n";
+  o << "| 2. near misses at samples | " << r.near_misses.count << " | " << r.near_misses.events
+    << by_pair(r.near_misses) << " | " << worst_pair_text(r.near_misses, false, false) << " |\n";
+  o << "| 3. contacts between samples | " << r.contacts_between.count << " | " << r.contacts_between.events
+    << by_pair(r.contacts_between) << " | " << worst_pair_text(r.contacts_between, true, true) << " |\n";
+  o << "| 3. near misses between samples | " << r.near_misses_between.count << " | "
+    << r.near_misses_between.events << by_pair(r.near_misses_between) << " | "
+    << worst_pair_text(r.near_misses_between, true, false) << " |\n";
+  o << "| 4. speed caps | " << r.speed.count << " | - | " << worst_cap_text(r.speed, "m/s") << " |\n";
+  o << "| 4. acceleration caps | " << r.acceleration.count << " | - | "
+    << worst_cap_text(r.acceleration, "m/s^2") << " |\n";
+  o << "| 5. altitude floor | " << r.altitude.count << " | - | "
+    << (r.altitude.count ? "t = " + g(r.altitude.worst.t_s) + " s, agent " + std::to_string(r.altitude.worst.a) +
+                               ", z = " + g(r.altitude.worst.value) + " m < floor " + g(r.altitude.worst.limit) + " m"
+                         : std::string("-"))
+    << " |\n\n";
+  o << "Counts: pair-samples (1, 2), pair-intervals (3), agent-values (4, 5).\n\n";
+  if (r.first_contact) {
+    const AuditEvent& e = *r.first_contact;
+    o << "First contact: t = " << g(e.t_start_s) << " s, agents " << agents_text(e.a, e.b) << " ("
+      << pair_kind_name(e.pair) << (e.kind == EventKind::ContactBetweenSamples ? ", between samples" : "")
+      << ").\n\n";
+  } else {
+    o << "First contact: none.\n\n";
+  }
+
+  o << "## Minimum distances at the samples\n\n";
+  o << "- sheep-sheep: " << g(r.min_sheep_sheep_m) << (std::isfinite(r.min_sheep_sheep_m) ? " m" : "") << "\n";
+  o << "- navigator-sheep: " << g(r.min_navigator_sheep_m) << (std::isfinite(r.min_navigator_sheep_m) ? " m" : "")
+    << "\n";
+  o << "- altitude: " << g(r.min_altitude_m) << (std::isfinite(r.min_altitude_m) ? " m" : "") << "\n\n";
+
+  o << "## Closest pairs\n\n";
+  if (r.closest_pairs.empty()) {
+    o << "No pair came closer than 2 r_safe = " << g(2 * c.r_safe_m) << " m.\n\n";
+  } else {
+    o << "Minimum distance per pair over the samples and the straight lines between them, for the "
+      << r.closest_pairs.size() << " closest of the pairs that came closer than 2 r_safe = " << g(2 * c.r_safe_m)
+      << " m.\n\n";
+    o << "| agents | pair | min distance [m] | t [s] |\n|---|---|---:|---:|\n";
+    for (const PairMinimum& p : r.closest_pairs)
+      o << "| " << agents_text(p.a, p.b) << " | " << pair_kind_name(p.pair) << " | " << g(p.min_distance_m)
+        << " | " << g(p.t_s) << " |\n";
+    o << "\n";
+  }
+
+  o << "## Events\n\n";
+  if (r.events.empty()) {
+    o << "None.\n";
+  } else {
+    if (r.events_truncated)
+      o << "Only the first " << r.events.size() << " events to end are listed (the counts above are complete).\n\n";
+    o << "| kind | start [s] | end [s] | agents | pair | min distance [m] | penetration [m] | samples |\n";
+    o << "|---|---:|---:|---|---|---:|---:|---:|\n";
+    for (const AuditEvent& e : r.events) {
+      const bool contact = e.kind == EventKind::Contact || e.kind == EventKind::ContactBetweenSamples;
+      o << "| " << event_kind_name(e.kind) << " | " << g(e.t_start_s) << " | " << g(e.t_end_s)
+        << (e.open_at_end ? " (open)" : "") << " | " << agents_text(e.a, e.b) << " | " << pair_kind_name(e.pair)
+        << " | " << g(e.min_distance_m) << " | " << (contact ? g(e.max_depth_m) : std::string("-")) << " | "
+        << e.samples << " |\n";
+    }
+  }
+  return o.str();
+}
+
+}  // namespace skyherd

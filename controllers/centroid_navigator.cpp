@@ -1,0 +1,48 @@
+#include "controllers/centroid_navigator.hpp"
+
+#include "agents/caps.hpp"
+#include "controllers/baseline_geometry.hpp"
+
+namespace skyherd {
+
+const char* centroid_mode_name(CentroidMode m) {
+  switch (m) {
+    case CentroidMode::Drive: return "drive";
+    case CentroidMode::Hold: return "hold";
+    case CentroidMode::None: break;
+  }
+  return "search";
+}
+
+CentroidTarget centroid_target(const CentroidParams& prm, const Vec3& nav_p,
+                               const std::vector<Vec3>& sheep, const Vec3& goal,
+                               double min_altitude_m) {
+  CentroidTarget out;
+  if (sheep.empty()) return out;
+  if (nearest_distance(sheep, nav_p) < prm.hold_distance_m) {
+    out.mode = CentroidMode::Hold;
+    out.point_m = nav_p;
+    return out;
+  }
+  const Vec3 c = centroid_of(sheep);
+  out.mode = CentroidMode::Drive;
+  out.point_m = above_floor(c + prm.standoff_m * away_from_goal(c, goal, nav_p), min_altitude_m);
+  return out;
+}
+
+CentroidNavigator::CentroidNavigator(const CentroidParams& prm, const MotionLimits& limits,
+                                     double tau_s, double min_altitude_m)
+    : prm_(prm), limits_(limits), tau_s_(tau_s), min_altitude_m_(min_altitude_m) {
+  status_.mode = "search";
+}
+
+Vec3 CentroidNavigator::act(const NavigatorObservation& obs) {
+  const CentroidTarget t =
+      centroid_target(prm_, obs.p_m, obs.sheep_p_m, obs.goal_m, min_altitude_m_);
+  status_.mode = centroid_mode_name(t.mode);
+  Vec3 v_ref = Vec3::Zero();  // hold and search: brake and hover
+  if (t.mode == CentroidMode::Drive) v_ref = prm_.tracking_gain_per_s * (t.point_m - obs.p_m);
+  return track_velocity(limits_, v_ref, obs.v_mps, tau_s_);
+}
+
+}  // namespace skyherd

@@ -1,0 +1,38 @@
+#pragma once
+// Farthest-agent targeting (Tsunoda et al. 2018; Lama and di Bernardo 2024,
+// arXiv 2307.16797; docs/baselines.md): of the sheep it observes, the
+// navigator pushes the one farthest from the goal from behind. Target point
+// x_t + d unit(x_t - goal), d = `standoff`, tracked with the proportional law
+// saturated at the caps: a = track(gain * (target - p)). No sheep observed:
+// brake and hover (search).
+#include "controllers/navigator.hpp"
+
+namespace skyherd {
+
+struct FarthestTarget {
+  bool found = false;      // false: no sheep observed (search)
+  int sheep = -1;          // index into the observed sheep
+  Vec3 point_m = Vec3::Zero();
+};
+
+// Target selection alone (pure, for tests). min_altitude_m keeps the target
+// point above the floor.
+FarthestTarget farthest_target(const FarthestParams& prm, const Vec3& navigator_p_m,
+                               const std::vector<Vec3>& sheep_p_m, const Vec3& goal_m,
+                               double min_altitude_m);
+
+class FarthestNavigator : public Navigator {
+ public:
+  FarthestNavigator(const FarthestParams& prm, const MotionLimits& limits, double tau_s,
+                    double min_altitude_m);
+  const char* name() const override { return "farthest"; }
+  Vec3 act(const NavigatorObservation& obs) override;
+
+ private:
+  FarthestParams prm_;
+  MotionLimits limits_;
+  double tau_s_;
+  double min_altitude_m_;
+};
+
+}  // namespace skyherd

@@ -1,0 +1,63 @@
+#include "controllers/outmost_navigator.hpp"
+
+#include <string>
+
+#include "agents/caps.hpp"
+#include "controllers/baseline_geometry.hpp"
+
+namespace skyherd {
+
+OutmostTarget outmost_target(const OutmostParams& prm, const Vec3& nav_p,
+                             const std::vector<Vec3>& sheep, const Vec3& goal,
+                             double min_altitude_m) {
+  OutmostTarget out;
+  out.sheep = farthest_from(sheep, goal);
+  if (out.sheep < 0) return out;
+  out.found = true;
+  const Vec3& y = sheep[out.sheep];
+  out.point_m = above_floor(y + prm.delta * prm.evasion_range_m * away_from_goal(y, goal, nav_p),
+                            min_altitude_m);
+  return out;
+}
+
+Vec3 outmost_avoidance(const OutmostParams& prm, const Vec3& nav_p,
+                       const std::vector<Vec3>& sheep) {
+  Vec3 sum = Vec3::Zero();
+  for (const Vec3& x : sheep) {
+    const Vec3 r = nav_p - x;
+    const double d2 = r.squaredNorm();
+    if (d2 > 0) sum += r / (d2 * std::sqrt(d2));
+  }
+  return prm.avoidance_m3ps * sum;
+}
+
+Vec3 outmost_velocity(const OutmostParams& prm, const Vec3& nav_p, const Vec3& s,
+                      const std::vector<Vec3>& sheep) {
+  return prm.tracking_gain_per_s * (s - nav_p) + outmost_avoidance(prm, nav_p, sheep);
+}
+
+OutmostNavigator::OutmostNavigator(const OutmostParams& prm, const MotionLimits& limits,
+                                   double tau_s, double min_altitude_m)
+    : prm_(prm), limits_(limits), tau_s_(tau_s), min_altitude_m_(min_altitude_m) {
+  status_.mode = "search";
+}
+
+Vec3 OutmostNavigator::act(const NavigatorObservation& obs) {
+  const OutmostTarget t = outmost_target(prm_, obs.p_m, obs.sheep_p_m, obs.goal_m, min_altitude_m_);
+  Vec3 v_ref = Vec3::Zero();  // never seen a sheep: hover
+  if (t.found) {
+    seen_any_ = true;
+    last_centroid_m_ = centroid_of(obs.sheep_p_m);
+    status_.mode = "push";
+    status_.mode_detail = "sheep=" + std::to_string(obs.sheep_ids[t.sheep]);
+    v_ref = outmost_velocity(prm_, obs.p_m, t.point_m, obs.sheep_p_m);
+  } else {
+    status_.mode = "search";
+    status_.mode_detail.clear();
+    if (seen_any_)
+      v_ref = prm_.tracking_gain_per_s * (above_floor(last_centroid_m_, min_altitude_m_) - obs.p_m);
+  }
+  return track_velocity(limits_, v_ref, obs.v_mps, tau_s_);
+}
+
+}  // namespace skyherd

@@ -1,0 +1,52 @@
+#pragma once
+// Outmost push (Zhang et al. 2024, distributed outmost pushing;
+// docs/baselines.md): of the sheep it observes (within R_d), the navigator
+// picks the one farthest from the goal, y_out, and steers to
+//   s = y_out + delta R_e unit(y_out - goal)
+// (R_e the sheep's evasion range) with the velocity command
+//   v_ref = gain (s - x) + k sum_j (x - x_j) / |x - x_j|^3
+// over the observed sheep (overlap avoidance), a = track(v_ref) under its
+// caps. With no sheep in view it heads for the centroid it saw last
+// (v_ref = gain (c - x)); having never seen one it hovers.
+#include "controllers/navigator.hpp"
+
+namespace skyherd {
+
+struct OutmostTarget {
+  bool found = false;      // false: no sheep observed
+  int sheep = -1;          // index of y_out into the observed sheep
+  Vec3 point_m = Vec3::Zero();  // s
+};
+
+// Target selection alone (pure, for tests). min_altitude_m keeps s above the
+// floor.
+OutmostTarget outmost_target(const OutmostParams& prm, const Vec3& navigator_p_m,
+                             const std::vector<Vec3>& sheep_p_m, const Vec3& goal_m,
+                             double min_altitude_m);
+
+// The overlap avoidance k sum_j (x - x_j) / |x - x_j|^3 (coincident sheep
+// skipped).
+Vec3 outmost_avoidance(const OutmostParams& prm, const Vec3& navigator_p_m,
+                       const std::vector<Vec3>& sheep_p_m);
+
+// v_ref = gain (s - x) + avoidance (before the caps).
+Vec3 outmost_velocity(const OutmostParams& prm, const Vec3& navigator_p_m, const Vec3& s_m,
+                      const std::vector<Vec3>& sheep_p_m);
+
+class OutmostNavigator : public Navigator {
+ public:
+  OutmostNavigator(const OutmostParams& prm, const MotionLimits& limits, double tau_s,
+                   double min_altitude_m);
+  const char* name() const override { return "outmost"; }
+  Vec3 act(const NavigatorObservation& obs) override;
+
+ private:
+  OutmostParams prm_;
+  MotionLimits limits_;
+  double tau_s_;
+  double min_altitude_m_;
+  bool seen_any_ = false;
+  Vec3 last_centroid_m_ = Vec3::Zero();
+};
+
+}  // namespace skyherd

@@ -1,0 +1,30 @@
+#pragma once
+// The paper's figures from a run directory, drawn by gnuplot (pngcairo):
+//   distance_to_goal.png    distance of each sheep to the goal over time
+//   trajectories_top.png    all trajectories seen from above (x-y), start and goal marked
+//   trajectories_side.png   the same from the side (the longer horizontal axis against z)
+//   min_distances.png       minimum sheep-sheep and navigator-sheep distance over
+//                           time, with lines at 2 r_indiv (contact) and 2 r_safe
+// The data gnuplot reads and the script itself are left in RUN_DIR/plots/
+// (`cd RUN_DIR/plots && gnuplot plots.gp` redraws the figures, e.g. after
+// editing the script for a paper).
+#include <string>
+#include <vector>
+
+#include "render/frame_data.hpp"
+
+namespace skyherd {
+
+struct PlotOptions {
+  std::string gnuplot = "gnuplot";  // program: searched on PATH unless it has a '/'
+  int width_px = 1200, height_px = 800;
+};
+
+// "gnuplot not found on PATH: ..." with how to install it.
+std::string missing_gnuplot_message(const std::string& program);
+
+// Writes the four PNGs into run_dir and returns their paths. Throws
+// RenderError (gnuplot missing or failing) and InputError (bad run files).
+std::vector<std::string> make_plots(const std::string& run_dir, const SceneInfo& info, const PlotOptions& opt = {});
+
+}  // namespace skyherd

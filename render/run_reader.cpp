@@ -1,0 +1,226 @@
+#include "render/run_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string_view>
+#include <sys/stat.h>
+
+#include "core/errors.hpp"
+
+namespace skyherd {
+
+namespace {
+
+bool file_exists(const std::string& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// Line-by-line reader with a file:line for messages.
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path) : path_(path) {
+    f_ = std::fopen(path.c_str(), "rb");
+    if (!f_) throw InputError(path + ": cannot open (is this a run directory?)");
+    std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
+  }
+  ~LineReader() {
+    if (f_) std::fclose(f_);
+    std::free(buf_);
+  }
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+
+  bool next(std::string_view* line) {
+    const ssize_t n = ::getline(&buf_, &cap_, f_);
+    if (n < 0) return false;
+    ++line_no_;
+    size_t len = static_cast<size_t>(n);
+    while (len > 0 && (buf_[len - 1] == '\n' || buf_[len - 1] == '\r')) --len;
+    *line = std::string_view(buf_, len);
+    return true;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(path_ + ":" + std::to_string(line_no_) + ": " + what);
+  }
+  void expect_header(const std::string& header) {
+    std::string_view h;
+    if (!next(&h)) fail("empty file, expected the header " + header);
+    if (h != header) fail("unexpected header '" + std::string(h) + "', expected " + header);
+  }
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  char* buf_ = nullptr;
+  size_t cap_ = 0;
+  long line_no_ = 0;
+};
+
+// Splits at commas, at most max_fields (the last keeps any further commas).
+size_t split(std::string_view line, std::string_view* out, size_t max_fields) {
+  size_t n = 0, start = 0;
+  while (n + 1 < max_fields) {
+    const size_t c = line.find(',', start);
+    if (c == std::string_view::npos) break;
+    out[n++] = line.substr(start, c - start);
+    start = c + 1;
+  }
+  out[n++] = line.substr(start);
+  return n;
+}
+
+double to_double(const LineReader& r, std::string_view s, const char* what) {
+  double x = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || p != s.data() + s.size()) r.fail(std::string("bad ") + what + " '" + std::string(s) + "'");
+  return x;
+}
+
+std::int64_t to_int(const LineReader& r, std::string_view s, const char* what) {
+  std::int64_t x = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || p != s.data() + s.size()) r.fail(std::string("bad ") + what + " '" + std::string(s) + "'");
+  return x;
+}
+
+}  // namespace
+
+void read_trajectory(const std::string& path, int n_agents, const std::function<void(const Sample&)>& f) {
+  LineReader r(path);
+  r.expect_header("step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az");
+  Sample s;
+  s.p_m.reserve(static_cast<size_t>(n_agents));
+  std::string_view line, fld[8];
+  bool open = false;
+  while (r.next(&line)) {
+    if (line.empty()) continue;
+    if (split(line, fld, 8) < 8) r.fail("expected 13 columns");
+    const std::int64_t step = to_int(r, fld[0], "step");
+    const std::int64_t agent = to_int(r, fld[2], "agent");
+    if (open && step != s.step) {
+      if (static_cast<int>(s.p_m.size()) != n_agents)
+        r.fail("step " + std::to_string(s.step) + " lists " + std::to_string(s.p_m.size()) + " agents, expected " +
+               std::to_string(n_agents));
+      f(s);
+      open = false;
+    }
+    if (!open) {
+      s.step = step;
+      s.t_s = to_double(r, fld[1], "t");
+      s.p_m.clear();
+      open = true;
+    }
+    if (agent != static_cast<std::int64_t>(s.p_m.size()))
+      r.fail("agent " + std::to_string(agent) + " out of order (expected " + std::to_string(s.p_m.size()) + ")");
+    if (agent >= n_agents) r.fail("agent " + std::to_string(agent) + " beyond the scenario's " +
+                                  std::to_string(n_agents) + " agents");
+    s.p_m.emplace_back(to_double(r, fld[4], "x"), to_double(r, fld[5], "y"), to_double(r, fld[6], "z"));
+  }
+  if (open) {
+    if (static_cast<int>(s.p_m.size()) != n_agents)
+      r.fail("last step lists " + std::to_string(s.p_m.size()) + " agents, expected " + std::to_string(n_agents));
+    f(s);
+  }
+}
+
+std::vector<RunRecord> read_run_records(const std::string& run_dir) {
+  std::vector<RunRecord> out;
+  // clusters.csv: one record per step.
+  const std::string cpath = run_dir + "/clusters.csv";
+  if (file_exists(cpath)) {
+    LineReader r(cpath);
+    r.expect_header("step,t,agent,cluster");
+    std::string_view line, fld[4];
+    while (r.next(&line)) {
+      if (line.empty()) continue;
+      if (split(line, fld, 4) != 4) r.fail("expected 4 columns");
+      const std::int64_t step = to_int(r, fld[0], "step");
+      if (out.empty() || out.back().step != step) {
+        RunRecord rec;
+        rec.step = step;
+        rec.t_s = to_double(r, fld[1], "t");
+        rec.kind = RunRecord::Clusters;
+        out.push_back(rec);
+      }
+      out.back().ids.push_back(static_cast<int>(to_int(r, fld[2], "agent")));
+      out.back().labels.push_back(static_cast<int>(to_int(r, fld[3], "cluster")));
+    }
+  }
+  const std::string ppath = run_dir + "/predicted_paths.csv";
+  if (file_exists(ppath)) {
+    LineReader r(ppath);
+    r.expect_header("step,t,k,x,y,z");
+    std::string_view line, fld[6];
+    bool first = true;
+    while (r.next(&line)) {
+      if (line.empty()) continue;
+      if (split(line, fld, 6) != 6) r.fail("expected 6 columns");
+      const std::int64_t step = to_int(r, fld[0], "step");
+      if (first || out.back().step != step || out.back().kind != RunRecord::Path) {
+        RunRecord rec;
+        rec.step = step;
+        rec.t_s = to_double(r, fld[1], "t");
+        rec.kind = RunRecord::Path;
+        out.push_back(rec);
+        first = false;
+      }
+      out.back().path_m.emplace_back(to_double(r, fld[3], "x"), to_double(r, fld[4], "y"),
+                                     to_double(r, fld[5], "z"));
+    }
+  }
+  {
+    LineReader r(run_dir + "/events.csv");
+    r.expect_header("step,t,kind,agent_a,agent_b,end_step,end_t,value,detail");
+    std::string_view line, fld[9];
+    while (r.next(&line)) {
+      if (line.empty()) continue;
+      if (split(line, fld, 9) != 9) r.fail("expected 9 columns");
+      RunRecord rec;
+      rec.step = to_int(r, fld[0], "step");
+      rec.t_s = to_double(r, fld[1], "t");
+      if (fld[2] == "mode_change") {
+        std::string_view d = fld[8];
+        if (d.size() >= 2 && d.front() == '"' && d.back() == '"') d = d.substr(1, d.size() - 2);
+        rec.kind = RunRecord::Mode;
+        rec.mode = mode_from_change_detail(std::string(d));
+      } else if (fld[2] == "contact" || fld[2] == "ground_contact") {
+        rec.kind = RunRecord::Contact;
+      } else {
+        continue;  // goal_reached and future kinds: not drawn
+      }
+      out.push_back(rec);
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const RunRecord& a, const RunRecord& b) {
+    return a.step != b.step ? a.step < b.step : a.kind < b.kind;
+  });
+  return out;
+}
+
+void feed_record(const RunRecord& r, FrameDataBuilder* b) {
+  switch (r.kind) {
+    case RunRecord::Clusters: b->add_clusters(r.step, r.t_s, r.ids, r.labels); break;
+    case RunRecord::Path: b->add_predicted_path(r.step, r.t_s, r.path_m); break;
+    case RunRecord::Mode: b->add_mode(r.step, r.t_s, r.mode); break;
+    case RunRecord::Contact: b->add_contact_begin(r.step, r.t_s); break;
+  }
+}
+
+void feed_run_directory(const std::string& run_dir, int n_sheep, FrameDataBuilder* b) {
+  const std::vector<RunRecord> records = read_run_records(run_dir);
+  size_t next = 0;
+  read_trajectory(run_dir + "/trajectory.csv", n_sheep + 1, [&](const Sample& s) {
+    while (next < records.size() && records[next].step <= s.step) feed_record(records[next++], b);
+    b->add_sample(s);
+  });
+  while (next < records.size()) feed_record(records[next++], b);
+  b->finish();
+}
+
+}  // namespace skyherd

@@ -1,0 +1,385 @@
+#include "render/scene.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "render/font.hpp"
+
+namespace skyherd {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double rad(double deg) { return deg * kPi / 180.0; }
+
+// Cluster colours (Tableau 10 without its red, kept for the navigator, and
+// its grey, kept for "no label").
+const Rgba kPalette[] = {
+    {0.122f, 0.467f, 0.706f, 1}, {1.000f, 0.498f, 0.055f, 1}, {0.173f, 0.627f, 0.173f, 1},
+    {0.580f, 0.404f, 0.741f, 1}, {0.549f, 0.337f, 0.294f, 1}, {0.890f, 0.467f, 0.761f, 1},
+    {0.737f, 0.741f, 0.133f, 1}, {0.090f, 0.745f, 0.812f, 1},
+};
+constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
+
+const Rgba kNeutral{0.42f, 0.48f, 0.58f, 1};
+const Rgba kNoise{0.25f, 0.25f, 0.25f, 1};
+const Rgba kNavigator{0.839f, 0.153f, 0.157f, 1};
+const Rgba kGoal{0.10f, 0.65f, 0.25f, 1};
+const Rgba kGridMinor{0.80f, 0.82f, 0.85f, 1};
+const Rgba kGridMajor{0.62f, 0.65f, 0.70f, 1};
+const Rgba kBackground{0.945f, 0.953f, 0.965f, 1};
+
+// Drop lines only up to this many agents: beyond, they hide the flock and
+// cost llvmpipe several microseconds each.
+constexpr int kMaxDropLines = 101;
+
+Rgba with_alpha(Rgba c, float a) {
+  c.a = a;
+  return c;
+}
+
+Vec3 direction(double azimuth_deg, double elevation_deg) {
+  const double az = rad(azimuth_deg), el = rad(elevation_deg);
+  return Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+}
+
+void add_sphere(std::vector<SphereInstance>* out, const Vec3& c, double r, const Rgba& col) {
+  SphereInstance s{};
+  s.center[0] = static_cast<float>(c.x());
+  s.center[1] = static_cast<float>(c.y());
+  s.center[2] = static_cast<float>(c.z());
+  s.radius = static_cast<float>(r);
+  s.rgba[0] = col.r;
+  s.rgba[1] = col.g;
+  s.rgba[2] = col.b;
+  s.rgba[3] = col.a;
+  out->push_back(s);
+}
+
+LineVertex vertex(const Vec3& p, const Rgba& c) {
+  LineVertex v{};
+  v.p[0] = static_cast<float>(p.x());
+  v.p[1] = static_cast<float>(p.y());
+  v.p[2] = static_cast<float>(p.z());
+  v.rgba[0] = c.r;
+  v.rgba[1] = c.g;
+  v.rgba[2] = c.b;
+  v.rgba[3] = c.a;
+  return v;
+}
+
+void add_line(std::vector<LineVertex>* out, const Vec3& a, const Vec3& b, const Rgba& ca, const Rgba& cb) {
+  out->push_back(vertex(a, ca));
+  out->push_back(vertex(b, cb));
+}
+
+// A circle of radius r around c in the plane spanned by u and v.
+void add_circle(std::vector<LineVertex>* out, const Vec3& c, double r, const Vec3& u, const Vec3& v,
+                const Rgba& col, int segments = 96) {
+  for (int k = 0; k < segments; ++k) {
+    const double a0 = 2 * kPi * k / segments, a1 = 2 * kPi * (k + 1) / segments;
+    add_line(out, c + r * (std::cos(a0) * u + std::sin(a0) * v), c + r * (std::cos(a1) * u + std::sin(a1) * v),
+             col, col);
+  }
+}
+
+// Distance at which a sphere of radius r fills the smaller field of view.
+double fit_distance(double r, const Camera& cam) {
+  const double half_y = rad(cam.fov_y_deg) / 2;
+  const double half_x = std::atan(std::tan(half_y) * cam.width / cam.height);
+  return r / std::sin(std::min(half_x, half_y));
+}
+
+Vec3 sheep_centroid(const FrameData& f) {
+  Vec3 c = Vec3::Zero();
+  for (int i = 0; i < f.n_sheep; ++i) c += f.p_m[static_cast<size_t>(i)];
+  return f.n_sheep > 0 ? Vec3(c / f.n_sheep) : f.p_m.back();
+}
+
+}  // namespace
+
+Rgba sheep_color(int cluster) {
+  if (cluster == kNoCluster) return kNeutral;
+  if (cluster < 0) return kNoise;
+  return kPalette[cluster % kPaletteSize];
+}
+Rgba navigator_color() { return kNavigator; }
+Rgba background_color() { return kBackground; }
+
+Eigen::Matrix4d Camera::view() const {
+  const Vec3 f = (target_m - eye_m).normalized();
+  Vec3 s = f.cross(up);
+  if (s.norm() < 1e-9) s = f.cross(Vec3::UnitY());
+  s.normalize();
+  const Vec3 u = s.cross(f);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<1, 3>(0, 0) = s.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -s.dot(eye_m);
+  m(1, 3) = -u.dot(eye_m);
+  m(2, 3) = f.dot(eye_m);
+  return m;
+}
+
+Eigen::Matrix4d Camera::projection() const {
+  const double t = 1.0 / std::tan(rad(fov_y_deg) / 2);
+  const double aspect = static_cast<double>(width) / height;
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p(0, 0) = t / aspect;
+  p(1, 1) = t;
+  p(2, 2) = (far_m + near_m) / (near_m - far_m);
+  p(2, 3) = 2 * far_m * near_m / (near_m - far_m);
+  p(3, 2) = -1;
+  return p;
+}
+
+bool Camera::project(const Vec3& p, double* x_px, double* y_px) const {
+  const Eigen::Vector4d c = projection() * view() * Eigen::Vector4d(p.x(), p.y(), p.z(), 1);
+  if (c.w() <= 0) return false;
+  *x_px = (c.x() / c.w() * 0.5 + 0.5) * width;
+  *y_px = (0.5 - c.y() / c.w() * 0.5) * height;
+  return true;
+}
+
+double Camera::depth(const Vec3& p) const { return (p - eye_m).dot((target_m - eye_m).normalized()); }
+
+double Camera::pixels_per_metre(double depth_m) const {
+  return height / (2 * std::tan(rad(fov_y_deg) / 2) * std::max(depth_m, 1e-9));
+}
+
+SceneFraming make_framing(const SceneInfo& info, const RenderSettings& rs, const FrameData& first) {
+  Vec3 lo = info.goal_m - Vec3::Constant(info.goal_radius_m), hi = info.goal_m + Vec3::Constant(info.goal_radius_m);
+  for (const Vec3& p : first.p_m) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  lo.z() = std::min(lo.z(), 0.0);  // the ground is part of the picture
+  SceneFraming fr;
+  fr.center_m = (lo + hi) / 2;
+  fr.radius_m = std::max(1.0, (hi - lo).norm() / 2);
+  // Grid: the horizontal extent with a margin, on whole grid cells.
+  const double margin = std::max(rs.grid_m, 0.25 * std::max(hi.x() - lo.x(), hi.y() - lo.y()));
+  for (int k = 0; k < 2; ++k) {
+    fr.grid_min_m[k] = std::floor((lo[k] - margin) / rs.grid_m) * rs.grid_m;
+    fr.grid_max_m[k] = std::ceil((hi[k] + margin) / rs.grid_m) * rs.grid_m;
+  }
+  return fr;
+}
+
+Camera make_camera(const SceneInfo& info, const RenderSettings& rs, const SceneFraming& fr, const FrameData& f) {
+  (void)info;
+  Camera cam;
+  cam.width = rs.width;
+  cam.height = rs.height;
+  cam.fov_y_deg = rs.fov_deg;
+  const Vec3 dir = direction(rs.azimuth_deg, rs.elevation_deg);
+  switch (rs.camera) {
+    case CameraType::Fixed:
+      if (rs.fixed_position_m == rs.fixed_look_at_m) {
+        cam.target_m = fr.center_m;
+        cam.eye_m = fr.center_m + 1.05 * fit_distance(fr.radius_m, cam) * dir;
+      } else {
+        cam.target_m = rs.fixed_look_at_m;
+        cam.eye_m = rs.fixed_position_m;
+      }
+      break;
+    case CameraType::Follow: {
+      const Vec3 c = sheep_centroid(f);
+      double extent = 0;
+      for (const Vec3& p : f.p_m) extent = std::max(extent, (p - c).norm());
+      const double d = rs.follow_distance_m > 0
+                           ? rs.follow_distance_m
+                           : std::max(12.0, 1.15 * fit_distance(extent + 2 * info.r_safe_m, cam));
+      cam.target_m = c;
+      cam.eye_m = c + d * dir;
+      break;
+    }
+    case CameraType::Orbit: {
+      Vec3 c = rs.orbit_center_m;
+      double radius = rs.orbit_radius_m, height = rs.orbit_height_m;
+      if (radius <= 0) {
+        c = fr.center_m;
+        const double d = 1.05 * fit_distance(fr.radius_m, cam);
+        radius = d * std::cos(rad(rs.elevation_deg));
+        height = d * std::sin(rad(rs.elevation_deg));
+      }
+      const double a = rad(rs.azimuth_deg) + 2 * kPi * f.t_s / rs.orbit_period_s;
+      cam.target_m = c;
+      cam.eye_m = c + Vec3(radius * std::cos(a), radius * std::sin(a), height);
+      break;
+    }
+  }
+  // Depth range: from the eye to beyond everything framed (grid corners included).
+  const double dist = (cam.target_m - cam.eye_m).norm();
+  double far = dist + 2 * fr.radius_m;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 corner((k & 1) ? fr.grid_max_m.x() : fr.grid_min_m.x(), (k & 2) ? fr.grid_max_m.y() : fr.grid_min_m.y(),
+                      0);
+    far = std::max(far, (corner - cam.eye_m).norm());
+  }
+  for (const Vec3& p : f.p_m) far = std::max(far, (p - cam.eye_m).norm() + 1);
+  cam.far_m = 1.1 * far;
+  cam.near_m = std::clamp(0.02 * dist, 0.05, 5.0);
+  return cam;
+}
+
+std::vector<std::string> overlay_lines(const SceneInfo& info, const FrameData& f) {
+  char buf[128];
+  std::vector<std::string> out;
+  std::snprintf(buf, sizeof buf, "t = %.1f s", f.t_s);
+  out.emplace_back(buf);
+  out.push_back("mode: " + (f.mode.empty() ? std::string("-") : f.mode));
+  std::snprintf(buf, sizeof buf, "in goal: %d/%d", f.sheep_in_goal, info.n_sheep);
+  out.emplace_back(buf);
+  std::snprintf(buf, sizeof buf, "contacts: %d", f.contacts);
+  out.emplace_back(buf);
+  return out;
+}
+
+Scene build_scene(const SceneInfo& info, const RenderSettings& rs, const SceneFraming& fr, const FrameData& f) {
+  Scene sc;
+  sc.width = rs.width;
+  sc.height = rs.height;
+  sc.background = kBackground;
+  sc.camera = make_camera(info, rs, fr, f);
+  const Camera& cam = sc.camera;
+  const int n = static_cast<int>(f.p_m.size());
+  const int nav = n - 1;
+
+  // Colour of every agent in this frame.
+  std::vector<Rgba> color(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    color[static_cast<size_t>(i)] =
+        i == nav ? kNavigator : sheep_color(i < static_cast<int>(f.cluster.size()) ? f.cluster[static_cast<size_t>(i)] : kNoCluster);
+
+  // Radius on screen never below min_pixel_radius (far-away sheep stay visible).
+  auto shown_radius = [&](const Vec3& p, double r) {
+    if (rs.min_pixel_radius <= 0) return r;
+    const double d = cam.depth(p);
+    if (d <= 0) return r;
+    return std::max(r, rs.min_pixel_radius / cam.pixels_per_metre(d));
+  };
+
+  sc.spheres.reserve(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const Vec3& p = f.p_m[static_cast<size_t>(i)];
+    add_sphere(&sc.spheres, p, shown_radius(p, info.r_indiv_m), color[static_cast<size_t>(i)]);
+  }
+
+  // Lines, in drawing order: grid, drop lines, goal rings, sensing rings; then
+  // the wide ones: trails, path.
+  std::vector<LineVertex>& L = sc.lines;
+  {
+    const int nx = static_cast<int>(std::lround((fr.grid_max_m.x() - fr.grid_min_m.x()) / rs.grid_m));
+    const int ny = static_cast<int>(std::lround((fr.grid_max_m.y() - fr.grid_min_m.y()) / rs.grid_m));
+    for (int k = 0; k <= nx; ++k) {
+      const double x = fr.grid_min_m.x() + k * rs.grid_m;
+      const bool major = std::lround(x / rs.grid_m) % 5 == 0;
+      const Rgba c = major ? kGridMajor : kGridMinor;
+      add_line(&L, Vec3(x, fr.grid_min_m.y(), 0), Vec3(x, fr.grid_max_m.y(), 0), c, c);
+    }
+    for (int k = 0; k <= ny; ++k) {
+      const double y = fr.grid_min_m.y() + k * rs.grid_m;
+      const bool major = std::lround(y / rs.grid_m) % 5 == 0;
+      const Rgba c = major ? kGridMajor : kGridMinor;
+      add_line(&L, Vec3(fr.grid_min_m.x(), y, 0), Vec3(fr.grid_max_m.x(), y, 0), c, c);
+    }
+  }
+  if (rs.drop_lines && n <= kMaxDropLines) {
+    for (int i = 0; i < n; ++i) {
+      const Vec3& p = f.p_m[static_cast<size_t>(i)];
+      const Rgba c = with_alpha(i == nav ? kNavigator : Rgba{0.35f, 0.38f, 0.45f, 1}, 0.22f);
+      add_line(&L, p, Vec3(p.x(), p.y(), 0), c, c);
+    }
+  }
+  {
+    const Rgba ring = with_alpha(kGoal, 0.9f);
+    add_circle(&L, info.goal_m, info.goal_radius_m, Vec3::UnitX(), Vec3::UnitY(), ring);
+    const Vec3 g0(info.goal_m.x(), info.goal_m.y(), 0);
+    add_circle(&L, g0, info.goal_radius_m, Vec3::UnitX(), Vec3::UnitY(), with_alpha(kGoal, 0.5f));
+    add_line(&L, info.goal_m - Vec3(0, 0, info.goal_radius_m), g0, with_alpha(kGoal, 0.6f), with_alpha(kGoal, 0.6f));
+  }
+  std::vector<LineVertex>& W = sc.wide_lines;
+  sc.wide_line_px = static_cast<float>(std::max(1, static_cast<int>(std::lround(rs.height / 360.0))));
+  if (rs.trail_s > 0 && !f.trail_t_s.empty()) {
+    const size_t m = f.trail_t_s.size();
+    auto alpha = [&](double t) {
+      return static_cast<float>(0.75 * std::clamp(1.0 - (f.t_s - t) / rs.trail_s, 0.0, 1.0));
+    };
+    W.reserve(2 * m * static_cast<size_t>(n) + 2 * f.predicted_path_m.size());
+    for (int i = 0; i < n; ++i) {
+      const Rgba base = color[static_cast<size_t>(i)];
+      for (size_t k = 0; k < m; ++k) {
+        const Vec3& a = f.trail_p_m[k][static_cast<size_t>(i)];
+        const Vec3& b = k + 1 < m ? f.trail_p_m[k + 1][static_cast<size_t>(i)] : f.p_m[static_cast<size_t>(i)];
+        const double tb = k + 1 < m ? f.trail_t_s[k + 1] : f.t_s;
+        add_line(&W, a, b, with_alpha(base, alpha(f.trail_t_s[k])), with_alpha(base, alpha(tb)));
+      }
+    }
+  }
+  if (rs.path && f.predicted_path_m.size() >= 2) {
+    const Rgba c{0.55f, 0.05f, 0.05f, 0.95f};
+    for (size_t k = 0; k + 1 < f.predicted_path_m.size(); ++k)
+      add_line(&W, f.predicted_path_m[k], f.predicted_path_m[k + 1], c, c);
+  }
+  if (rs.sensing_halo && info.navigator_sensing_radius_m > 0) {
+    const Vec3& p = f.p_m[static_cast<size_t>(nav)];
+    const Rgba c = with_alpha(kNavigator, 0.35f);
+    const double r = info.navigator_sensing_radius_m;
+    add_circle(&L, p, r, Vec3::UnitX(), Vec3::UnitY(), c, 128);
+    add_circle(&L, p, r, Vec3::UnitX(), Vec3::UnitZ(), c, 128);
+    add_circle(&L, p, r, Vec3::UnitY(), Vec3::UnitZ(), c, 128);
+  }
+
+  // Translucent shells: the goal, then the r_safe halos; far to near.
+  add_sphere(&sc.translucent, info.goal_m, info.goal_radius_m, with_alpha(kGoal, 0.22f));
+  if (rs.halos) {
+    for (int i = 0; i < n; ++i) {
+      const Vec3& p = f.p_m[static_cast<size_t>(i)];
+      add_sphere(&sc.translucent, p, shown_radius(p, info.r_safe_m) , with_alpha(color[static_cast<size_t>(i)], 0.28f));
+    }
+  }
+  {
+    std::vector<double> d(sc.translucent.size());
+    for (size_t k = 0; k < d.size(); ++k) {
+      const SphereInstance& s = sc.translucent[k];
+      d[k] = cam.depth(Vec3(s.center[0], s.center[1], s.center[2]));
+    }
+    std::vector<size_t> order(d.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return d[a] > d[b]; });
+    std::vector<SphereInstance> sorted;
+    sorted.reserve(order.size());
+    for (size_t k : order) sorted.push_back(sc.translucent[k]);
+    sc.translucent.swap(sorted);
+  }
+
+  // Overlay: a box with four lines top left, the scale and camera bottom left.
+  if (rs.overlay) {
+    const int scale = std::max(1, rs.height / 240);
+    const int pad = 3 * scale;
+    const std::vector<std::string> lines = overlay_lines(info, f);
+    int w = 0;
+    for (const std::string& s : lines) w = std::max(w, font::text_width(s, scale));
+    const int lh = font::line_height(scale);
+    sc.boxes.push_back({pad, pad, w + 2 * pad, static_cast<int>(lines.size()) * lh + 2 * pad - 2 * scale,
+                        Rgba{1, 1, 1, 0.88f}});
+    for (size_t k = 0; k < lines.size(); ++k)
+      sc.text.push_back({2 * pad, 2 * pad + static_cast<int>(k) * lh, scale, Rgba{0.08f, 0.08f, 0.1f, 1}, lines[k]});
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "grid %g m  |  %s camera  |  %s", rs.grid_m, camera_type_name(rs.camera),
+                  info.navigator_type.c_str());
+    const int small = std::max(1, scale - 1);
+    const int bw = font::text_width(buf, small);
+    const int by = rs.height - pad - font::line_height(small) - small;
+    sc.boxes.push_back({pad, by - small, bw + 2 * small, font::line_height(small) + small, Rgba{1, 1, 1, 0.7f}});
+    sc.text.push_back({pad + small, by + small, small, Rgba{0.2f, 0.2f, 0.25f, 1}, buf});
+  }
+  return sc;
+}
+
+}  // namespace skyherd

@@ -1,0 +1,13 @@
+# The sweep of bench/bench_batch.sh: 12 runs of the dwa navigator (one
+# thread each) on random layouts, 20 s of simulated time (~0.5 s of wall
+# clock per run on one core).
+name: bench
+base: ../scenarios/random_dispersed.yaml
+seed: 11
+seeds: 6
+axes:
+  sheep.count: [10, 14]
+set:
+  duration: 20
+  navigator.type: dwa
+  navigator.threads: 1
