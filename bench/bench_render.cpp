@@ -10,6 +10,7 @@
 // clusters (four colours), with 4 s trails; the navigator circles them and
 // has a 34-point predicted path; one contact every 10 s.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -26,6 +27,19 @@ namespace skyherd {
 namespace {
 
 constexpr int kFrames = 240;  // per iteration: 8 s of video
+
+// CPU seconds used so far by this process (all threads, llvmpipe's included)
+// and by its finished children (ffmpeg): the work, whatever else the machine
+// is running.
+double cpu_seconds() {
+  double t = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    t += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return t;
+}
 
 SceneInfo flock_info(int n_sheep) {
   SceneInfo i;
@@ -86,16 +100,20 @@ void render_flock(benchmark::State& bs, bool encode, bool rgba_pipe = false) {
   RenderSettings rs;  // defaults: 1280x720, 30 fps, follow camera, 4 s trails
   const std::string video = (std::filesystem::temp_directory_path() / "skyherd_bench_render.mp4").string();
   std::int64_t frames = 0;
+  const double cpu0 = cpu_seconds();
   for (auto _ : bs) {
     RenderOutputs out;
     if (encode) out.video_path = video;
     out.rgba_pipe = rgba_pipe;
+    out.on_frame = [](const FrameData&, const ImageView&) {};  // draw every frame, also without a video
     RunRenderer r(info, rs, out);
     feed_flock(info, rs, kFrames, &r.builder());
     frames += r.finish().frames;
   }
+  const double cpu = cpu_seconds() - cpu0;
   std::filesystem::remove(video);
   bs.counters["frames/s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  bs.counters["cpu_ms/frame"] = 1e3 * cpu / static_cast<double>(frames);  // render + conversion + ffmpeg
 }
 
 void BM_RenderEncode720p(benchmark::State& bs) { render_flock(bs, true); }
@@ -126,11 +144,13 @@ void BM_RenderPaperFullVideo(benchmark::State& bs) {
   const SceneInfo info = scene_info_of(s);
   const RenderSettings rs;
   std::int64_t frames = 0;
+  const double cpu0 = cpu_seconds();
   for (auto _ : bs) {
     RenderOutputs out;
     out.video_path = (dir / "video.mp4").string();
     frames += render_recorded_run(dir.string(), info, rs, out).frames;
   }
+  bs.counters["cpu_s"] = (cpu_seconds() - cpu0) / static_cast<double>(bs.iterations());
   std::filesystem::remove_all(dir);
   bs.counters["frames/s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
   bs.counters["frames"] = static_cast<double>(frames) / static_cast<double>(bs.iterations());

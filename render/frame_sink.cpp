@@ -260,6 +260,9 @@ FfmpegVideoSink::FfmpegVideoSink(const VideoOptions& o) : impl_(std::make_unique
     throw RenderError("cannot run " + program + ": " + std::strerror(rc));
   }
   m.fd = p[1];
+  // A larger pipe (up to the system's pipe-max-size, 1 MiB by default) means
+  // fewer hand-overs per frame between the writer thread and ffmpeg.
+  ::fcntl(m.fd, F_SETPIPE_SZ, 1 << 20);
   const size_t bytes = static_cast<size_t>(o.width) * static_cast<size_t>(o.height) * 4;
   for (size_t k = 0; k < Impl::kSlots; ++k) m.free_bufs.emplace_back(bytes);
   if (o.pipe == PipeFormat::Yuv420) m.yuv.resize(bytes / 4 * 3 / 2);

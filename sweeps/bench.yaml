@@ -1,5 +1,5 @@
 # The sweep of bench/bench_batch.sh: 12 runs of the dwa navigator (one
-# thread each) on random layouts, 20 s of simulated time (~0.5 s of wall
+# thread each) on random layouts, 40 s of simulated time (~0.4 s of wall
 # clock per run on one core).
 name: bench
 base: ../scenarios/random_dispersed.yaml
@@ -8,6 +8,6 @@ seeds: 6
 axes:
   sheep.count: [10, 14]
 set:
-  duration: 20
+  duration: 40
   navigator.type: dwa
   navigator.threads: 1

@@ -254,6 +254,26 @@ TEST(Sweep, BadFilesFailWithFileLineColumnBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Sweep, SetOverridesAreCheckedTogether) {
+  // spread_min 4 alone exceeds the base's spread_max 3.5; with spread_max 5.5 it is fine.
+  const fs::path dir = scratch("sets");
+  const Sweep sw = load_sweep(sweep_file(dir, "set:\n  sheep.placement.random.spread_min: 4\n"
+                                              "  sheep.placement.random.spread_max: 5.5\n"
+                                              "axes:\n  sheep.count: [5, 100]\n").string());
+  EXPECT_EQ(sw.sets, (std::vector<std::string>{"sheep.placement.random.spread_min=4",
+                                               "sheep.placement.random.spread_max=5.5"}));
+  // Without it, the pair is reported at the set value that the base rejects.
+  sweep_file(dir, "set:\n  sheep.placement.random.spread_min: 4\n");
+  try {
+    load_sweep((dir / "sweep.yaml").string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "sweep.yaml").string() + ":3:38: set.sheep.placement.random.spread_min: "
+                                          "this value does not give a valid scenario with the base: " + kBase, 0), 0u)
+        << e.what();
+  }
+}
+
 TEST(Sweep, BaseIsRelativeToTheSweepFile) {
   const fs::path dir = scratch("relative");
   fs::copy_file(kBase, dir / "base.yaml");

@@ -435,7 +435,8 @@ TEST(Delivery, DeliveredSheepAreNotObservedNotSteppedAndStay) {
 
 TEST(Delivery, OffByDefaultAndWithoutItNothingChanges) {
   EXPECT_FALSE(load_scenario(kPaper).deliver);
-  Simulation sim(delivery_scenario(false));
+  const Scenario s = delivery_scenario(false);  // Simulation keeps a reference
+  Simulation sim(s);
   EXPECT_EQ(sim.delivered_count(), 0);
   EXPECT_EQ(sim.last_delivery_step(), -1);
   sim.compute_accelerations();
