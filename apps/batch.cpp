@@ -457,11 +457,11 @@ BatchResult run_batch(const BatchOptions& opt) {
       // Reaped (or lost: w < 0). Whatever the child left, the run is now done.
       const SweepRun& r = runs[ch.run];
       const fs::path d = runs_dir / r.id;
+      // What RunDir leaves behind when its process is killed (run_dir.cpp).
       std::error_code ec;
-      for (const fs::directory_entry& e : fs::directory_iterator(runs_dir, ec)) {
-        const std::string name = e.path().filename().string();
-        if (name.rfind("." + r.id + ".tmp-", 0) == 0) fs::remove_all(e.path(), ec);
-      }
+      const fs::path tmp = runs_dir / ("." + r.id + ".tmp-" + std::to_string(ch.pid));
+      fs::remove_all(tmp, ec);
+      fs::remove_all(tmp.string() + ".old", ec);
       if (!run_complete(d.string())) {
         fs::remove_all(d, ec);
         record_failure(d.string(), exit_reason(w < 0 ? 0 : status, ch.over_limit, sw.wall_limit_s),

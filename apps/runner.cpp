@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "agents/sheep_behaviour.hpp"
 #include "apps/event_log.hpp"
 #include "apps/navigator_log.hpp"
 #include "apps/run_dir.hpp"
@@ -23,6 +24,9 @@ const char* navigator_type_name(NavigatorType t) {
     case NavigatorType::Idle: return "idle";
     case NavigatorType::Strombom: return "strombom";
     case NavigatorType::Dwa: return "dwa";
+    case NavigatorType::Centroid: return "centroid";
+    case NavigatorType::Farthest: return "farthest";
+    case NavigatorType::Outmost: return "outmost";
   }
   return "?";
 }
@@ -134,6 +138,14 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   j["n_sheep"] = s.sheep.count;
   j["sheep_in_goal"] = out.sheep_in_goal;
   j["controller"] = navigator_type_name(s.navigator.type);
+  j["sheep_model"] = sheep_model_type_name(s.sheep.model_type);
+  if (s.navigator.type == NavigatorType::Dwa)
+    j["internal_model"] = sheep_model_type_name(internal_model_type(s));
+  j["delivered"] = sim.delivered_count();
+  j["fraction_delivered"] = sim.fraction_delivered();
+  j["last_delivery_time_s"] = sim.last_delivery_time_s() >= 0
+                                  ? nlohmann::ordered_json(sim.last_delivery_time_s())
+                                  : nlohmann::ordered_json(nullptr);
   j["seed"] = s.seed;
   j["min_sheep_sheep_distance_m"] = safety.min_sheep_sheep_m;
   j["min_navigator_sheep_distance_m"] = safety.min_navigator_sheep_m;
