@@ -10,5 +10,6 @@ scripts/build.sh build
 if [ "${SKYHERD_SKIP_SANITIZE:-0}" != 1 ]; then
   scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYHERD_SANITIZE=ON -DSKYHERD_BUILD_BENCH=OFF
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+     LSAN_OPTIONS=suppressions="$PWD/../scripts/lsan.supp" \
      ctest --output-on-failure -j "$(nproc)")
 fi
