@@ -9,6 +9,8 @@
 #include <optional>
 
 #include "apps/audit_command.hpp"
+#include "apps/batch_command.hpp"
+#include "apps/render_command.hpp"
 #include "apps/runner.hpp"
 #include "core/errors.hpp"
 #include "core/number_format.hpp"
@@ -22,17 +24,24 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;
   std::optional<double> explain_at;
+  bool video = false;
   bool quiet = false;
 };
 
 int do_run(const RunArgs& args) {
-  std::vector<std::string> overrides = args.sets;
+  // render.* keys configure the video, not the simulation.
+  std::vector<std::string> overrides;
+  for (const std::string& k : args.sets)
+    if (k.rfind("render.", 0) != 0) overrides.push_back(k);
   if (args.seed) overrides.push_back("seed=" + std::to_string(*args.seed));
   if (args.explain_at) overrides.push_back("navigator.explain_at=" + skyherd::format_number(*args.explain_at));
   const skyherd::Scenario s = skyherd::load_scenario(args.scenario, overrides);
   skyherd::RunOptions opt;
   opt.out_dir = args.out;
   opt.progress = !args.quiet && isatty(STDERR_FILENO);
+  opt.video = args.video;
+  for (const std::string& k : args.sets)
+    if (k.rfind("render.", 0) == 0) opt.render_sets.push_back(k);
   const skyherd::RunSummary r = skyherd::run_scenario(s, opt);
   std::cout << "outputs: " << args.out << " (scenario.yaml, trajectory.csv, events.csv, summary.json)\n"
             << r.summary_json;
@@ -62,15 +71,32 @@ int main(int argc, char** argv) {
                   "Write explain.json for the dwa navigator's first replan at or after T seconds: "
                   "every candidate's schedule, end state and each critic's raw and weighted score "
                   "(same as --set navigator.explain_at=T)");
+  run->add_flag("--video", run_args.video,
+                "Also render DIR/video.mp4 while running (H.264 through ffmpeg; --set render.k=v "
+                "configures it; a failed video is reported and the data files are still written)");
   run->add_flag("-q,--quiet", run_args.quiet, "No progress line on stderr");
 
-  std::function<int()> audit_action;
+  skyherd::RenderCommandArgs render_args;
+  CLI::App* render = app.add_subcommand(
+      "render", "Render a recorded run directory: video.mp4 (and frames) and the plots");
+  render->add_option("run_dir", render_args.run_dir, "Run directory written by skyherd run")->required();
+  render->add_option("--camera", render_args.camera, "fixed | follow | orbit (same as --set render.camera=...)");
+  render->add_option("--set", render_args.sets, "render.key=value, repeatable")->take_all();
+  render->add_flag("--frames", render_args.frames, "Also write frames/NNNNNN.png");
+  render->add_option("--out-name", render_args.out_name, "Video name in RUN_DIR (default video)");
+  render->add_option("--still", render_args.still_s, "Only one PNG, the frame at T seconds");
+  render->add_flag("-q,--quiet", render_args.quiet, "No progress line");
+
+  std::function<int()> audit_action, batch_action;
   skyherd::add_audit_command(app, &audit_action);
+  skyherd::add_batch_commands(app, &batch_action);
 
   CLI11_PARSE(app, argc, argv);
-  if (audit_action) return audit_action();  // prints its own errors, never throws
+  if (audit_action) return audit_action();  // these print their own errors, never throw
+  if (batch_action) return batch_action();
   try {
     if (*run) return do_run(run_args);
+    if (*render) return skyherd::run_render_command(render_args);
   } catch (const skyherd::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -8,6 +8,9 @@
 #include "agents/sheep_behaviour.hpp"
 #include "apps/event_log.hpp"
 #include "apps/navigator_log.hpp"
+#include "apps/render_command.hpp"
+#include <iostream>
+#include <memory>
 #include "apps/run_dir.hpp"
 #include "apps/simulation.hpp"
 #include "apps/trajectory_writer.hpp"
@@ -76,6 +79,9 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   ContactLog contacts;
   NavigatorEffort effort;
   NavigatorLog nav_log;
+  std::unique_ptr<LiveVideo> video;
+  if (opt.video)
+    video = std::make_unique<LiveVideo>(s, render_settings_for(s, opt.render_sets), dir.file("video.mp4"));
   Simulation sim(s);
   Progress progress(opt.progress, s.max_steps());
   RunSummary out;
@@ -88,6 +94,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
     contacts.observe(st.step, sim.contacts());
     const NavigatorStatus& status = sim.navigator().status();
     nav_log.observe(st.step, sim.time_s(), status);
+    if (video) video->observe_step(st.step, sim.time_s(), status, contacts);
     if (status.mode != last_mode) {
       events.add({st.step, "mode_change", -1, -1, -1, 0, last_mode + "->" + status.mode +
                                                           (status.mode_detail.empty() ? "" : " " + status.mode_detail)});
@@ -96,6 +103,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
     if (st.step % s.record_every == 0) {
       traj.write(st, sim.time_s(), a);
       audit.add_state(sim.time_s(), st, a);
+      if (video) video->add_sample(st, sim.time_s());
     }
     out.sheep_in_goal = sim.sheep_in_goal();
     progress.update(st.step, sim.time_s(), out.sheep_in_goal, st.n_sheep);
@@ -110,6 +118,7 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
       if (st.step % s.record_every != 0) {
         traj.write(st, sim.time_s(), a);
         audit.add_state(sim.time_s(), st, a);
+        if (video) video->add_sample(st, sim.time_s());
       }
       break;
     }
@@ -165,6 +174,11 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out.summary_json = j.dump(2) + "\n";
   write_text(dir.file("summary.json"), out.summary_json);
+  if (video) {
+    // A failed video is reported, never fatal: the data files are the result.
+    const std::string video_error = video->finish();
+    if (!video_error.empty()) std::cerr << "skyherd: video not written: " << video_error << "\n";
+  }
   dir.commit();
   return out;
 }

@@ -2,6 +2,7 @@
 // skyherd run: simulate a scenario and write its run directory
 // (scenario.yaml, trajectory.csv, events.csv, summary.json).
 #include <string>
+#include <vector>
 
 #include "core/scenario.hpp"
 
@@ -10,6 +11,8 @@ namespace skyherd {
 struct RunOptions {
   std::string out_dir;
   bool progress = false;  // progress line on stderr
+  bool video = false;     // render DIR/video.mp4 while running (skyherd run --video)
+  std::vector<std::string> render_sets;  // render.key=value for the video
 };
 
 struct RunSummary {
