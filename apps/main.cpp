@@ -25,6 +25,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::optional<double> explain_at;
   bool video = false;
+  bool frames = false;
   bool quiet = false;
 };
 
@@ -40,6 +41,7 @@ int do_run(const RunArgs& args) {
   opt.out_dir = args.out;
   opt.progress = !args.quiet && isatty(STDERR_FILENO);
   opt.video = args.video;
+  opt.frames = args.frames;
   for (const std::string& k : args.sets)
     if (k.rfind("render.", 0) == 0) opt.render_sets.push_back(k);
   const skyherd::RunSummary r = skyherd::run_scenario(s, opt);
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
   run->add_flag("--video", run_args.video,
                 "Also render DIR/video.mp4 while running (H.264 through ffmpeg; --set render.k=v "
                 "configures it; a failed video is reported and the data files are still written)");
+  run->add_flag("--frames", run_args.frames, "Also write DIR/frames/NNNNNN.png while running");
   run->add_flag("-q,--quiet", run_args.quiet, "No progress line on stderr");
 
   skyherd::RenderCommandArgs render_args;
@@ -83,6 +86,8 @@ int main(int argc, char** argv) {
   render->add_option("--camera", render_args.camera, "fixed | follow | orbit (same as --set render.camera=...)");
   render->add_option("--set", render_args.sets, "render.key=value, repeatable")->take_all();
   render->add_flag("--frames", render_args.frames, "Also write frames/NNNNNN.png");
+  render->add_flag("--no-video{false}", render_args.video, "Do not write the video");
+  render->add_flag("--no-plots{false}", render_args.plots, "Do not write the plots");
   render->add_option("--out-name", render_args.out_name, "Video name in RUN_DIR (default video)");
   render->add_option("--still", render_args.still_s, "Only one PNG, the frame at T seconds");
   render->add_flag("-q,--quiet", render_args.quiet, "No progress line");

@@ -80,8 +80,10 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   NavigatorEffort effort;
   NavigatorLog nav_log;
   std::unique_ptr<LiveVideo> video;
-  if (opt.video)
-    video = std::make_unique<LiveVideo>(s, render_settings_for(s, opt.render_sets), dir.file("video.mp4"));
+  if (opt.video || opt.frames)
+    video = std::make_unique<LiveVideo>(s, render_settings_for(s, opt.render_sets),
+                                        opt.video ? dir.file("video.mp4") : "",
+                                        opt.frames ? dir.file("frames") : "");
   Simulation sim(s);
   Progress progress(opt.progress, s.max_steps());
   RunSummary out;

@@ -12,6 +12,7 @@ struct RunOptions {
   std::string out_dir;
   bool progress = false;  // progress line on stderr
   bool video = false;     // render DIR/video.mp4 while running (skyherd run --video)
+  bool frames = false;    // render DIR/frames/NNNNNN.png while running (--frames)
   std::vector<std::string> render_sets;  // render.key=value for the video
 };
 

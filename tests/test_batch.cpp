@@ -43,10 +43,28 @@ void write(const fs::path& p, const std::string& text) {
   f << text;
 }
 
+std::vector<fs::path>& scratch_dirs() {
+  static std::vector<fs::path> dirs;
+  return dirs;
+}
+
+// The scratch directories go when every test passed (kept for a look otherwise).
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    std::error_code ec;
+    for (const fs::path& p : scratch_dirs()) fs::remove_all(p, ec);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / ("skyherd_batch_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
+  scratch_dirs().push_back(p);
   return p;
 }
 
