@@ -6,4 +6,6 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh build
 out=${1:-runs/paper_dispersed}
-build/skyherd run scenarios/paper_dispersed.yaml --out "$out"
+build/skyherd run scenarios/paper_dispersed.yaml --out "$out" --video
+# The paper's figures (distance to goal, trajectories top/side, minimum distances).
+build/skyherd render "$out" --no-video -q
