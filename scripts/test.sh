@@ -7,6 +7,12 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh build
 (cd build && ctest --output-on-failure -j "$(nproc)")
+# skyherd batch on a real one-node Slurm cluster (installs slurm/munge if missing; needs root).
+if [ "$(id -u)" -eq 0 ] && [ "${SKYHERD_SKIP_SLURM:-0}" != 1 ]; then
+  SKYHERD_BIN=build/skyherd scripts/test_slurm.sh
+else
+  echo "test.sh: Slurm test skipped (needs root; SKYHERD_SKIP_SLURM=${SKYHERD_SKIP_SLURM:-0})"
+fi
 if [ "${SKYHERD_SKIP_SANITIZE:-0}" != 1 ]; then
   scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYHERD_SANITIZE=ON -DSKYHERD_BUILD_BENCH=OFF
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
