@@ -14,7 +14,7 @@ if [ ! -x "$bench" ] || [ ! -x "$exe" ]; then
   echo "bench_render: $bench or $exe not found; build first (scripts/build.sh $dir)" >&2
   exit 1
 fi
-"$bench" --benchmark_filter='BM_Render' 2>/dev/null | grep -E '^BM_.*(median|Paper)' || true
+"$bench" --benchmark_filter='BM_Render' 2>/dev/null | grep -E '^BM_.*median' || true
 
 if ! "$exe" render --help >/dev/null 2>&1; then
   echo "bench_render: skyherd render not available in $exe; CLI timings skipped" >&2
@@ -33,5 +33,5 @@ frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream
   "$tmp/run/video.mp4")
 echo "paper scenario, full 200 s, default render settings ($frames frames):"
 echo "  skyherd render RUN_DIR --no-plots          median ${rec} s"
-echo "  skyherd run --video (simulate + render + figures) median ${live} s"
+echo "  skyherd run --video (simulate + render)    median ${live} s"
 echo "  skyherd run (simulate only)                median ${sim} s"
