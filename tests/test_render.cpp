@@ -545,7 +545,9 @@ Captured render_recorded(const std::string& dir, const Scenario& s, const Render
 TEST(LiveAndRecorded, SameFramesBitForBit) {
   const Scenario s = short_run();
   const fs::path dir = scratch("run");
-  run_scenario(s, RunOptions{dir.string(), false});
+  RunOptions ro;
+  ro.out_dir = dir.string();
+  run_scenario(s, ro);
   const RenderSettings rs = small_settings();
   const Captured live = render_live(s, rs);
   const Captured rec = render_recorded(dir.string(), s, rs);
@@ -612,7 +614,9 @@ TEST(Plots, FourFiguresFromARunDirectory) {
   if (find_executable("gnuplot").empty()) GTEST_SKIP() << "gnuplot not found on PATH: figures test skipped";
   const Scenario s = load_scenario(kPaper, {"duration=6"});
   const fs::path dir = scratch("plots");
-  run_scenario(s, RunOptions{dir.string(), false});
+  RunOptions ro;
+  ro.out_dir = dir.string();
+  run_scenario(s, ro);
   const std::vector<std::string> files = make_plots(dir.string(), scene_info_of(s));
   ASSERT_EQ(files.size(), 4u);
   for (const char* name : {"distance_to_goal.png", "trajectories_top.png", "trajectories_side.png",
