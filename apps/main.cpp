@@ -1,5 +1,7 @@
 // skyherd command line: `skyherd run SCENARIO.yaml --out DIR [--seed N] [--set k=v]...`.
-// Exit status: 0 done, 2 bad input, 3 non-finite state, 1 any other error.
+// Exit status: 0 done, 2 bad input, 3 non-finite state, 4 a video, frames or
+// figures could not be made (ffmpeg or gnuplot missing or failing, no GL
+// context; the run's data files are complete), 1 any other error.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@
 #include "apps/runner.hpp"
 #include "core/errors.hpp"
 #include "core/number_format.hpp"
+#include "render/render_error.hpp"
 #include "scenarios/scenario_io.hpp"
 
 namespace {
@@ -29,11 +32,13 @@ struct RunArgs {
   bool quiet = false;
 };
 
+// A video, frames or figures could not be made: the data files are complete.
+constexpr int kRenderFailed = 4;
+
 int do_run(const RunArgs& args) {
-  // render.* keys configure the video, not the simulation.
-  std::vector<std::string> overrides;
-  for (const std::string& k : args.sets)
-    if (k.rfind("render.", 0) != 0) overrides.push_back(k);
+  // render.* keys go into the scenario like the others (its render: block,
+  // written to DIR/scenario.yaml, so `skyherd render DIR` renders the same).
+  std::vector<std::string> overrides = args.sets;
   if (args.seed) overrides.push_back("seed=" + std::to_string(*args.seed));
   if (args.explain_at) overrides.push_back("navigator.explain_at=" + skyherd::format_number(*args.explain_at));
   const skyherd::Scenario s = skyherd::load_scenario(args.scenario, overrides);
@@ -42,11 +47,16 @@ int do_run(const RunArgs& args) {
   opt.progress = !args.quiet && isatty(STDERR_FILENO);
   opt.video = args.video;
   opt.frames = args.frames;
-  for (const std::string& k : args.sets)
-    if (k.rfind("render.", 0) == 0) opt.render_sets.push_back(k);
   const skyherd::RunSummary r = skyherd::run_scenario(s, opt);
   std::cout << "outputs: " << args.out << " (scenario.yaml, trajectory.csv, events.csv, summary.json)\n"
-            << r.summary_json;
+            << r.summary_json << std::flush;
+  if (!r.render_error.empty()) {
+    std::cerr << "skyherd: " << (args.video && args.frames ? "video and frames" : args.video ? "video" : "frames")
+              << " not written: " << r.render_error
+              << "\n(the run is complete: " << args.out
+              << " has every data file, and no partial video or frames)\n";
+    return kRenderFailed;
+  }
   return 0;
 }
 
@@ -74,8 +84,9 @@ int main(int argc, char** argv) {
                   "every candidate's schedule, end state and each critic's raw and weighted score "
                   "(same as --set navigator.explain_at=T)");
   run->add_flag("--video", run_args.video,
-                "Also render DIR/video.mp4 while running (H.264 through ffmpeg; --set render.k=v "
-                "configures it; a failed video is reported and the data files are still written)");
+                "Also render DIR/video.mp4 while running (H.264 through ffmpeg; the scenario's "
+                "render: block and --set render.k=v configure it; a failed video is reported after "
+                "the run, whose data files are all written, with exit status 4)");
   run->add_flag("--frames", run_args.frames, "Also write DIR/frames/NNNNNN.png while running");
   run->add_flag("-q,--quiet", run_args.quiet, "No progress line on stderr");
 
@@ -84,7 +95,9 @@ int main(int argc, char** argv) {
       "render", "Render a recorded run directory: video.mp4 (and frames) and the plots");
   render->add_option("run_dir", render_args.run_dir, "Run directory written by skyherd run")->required();
   render->add_option("--camera", render_args.camera, "fixed | follow | orbit (same as --set render.camera=...)");
-  render->add_option("--set", render_args.sets, "render.key=value, repeatable")->take_all();
+  render->add_option("--set", render_args.sets,
+                     "render.key=value over the run's scenario.yaml render: block, repeatable")
+      ->take_all();
   render->add_flag("--frames", render_args.frames, "Also write frames/NNNNNN.png");
   render->add_flag("--no-video{false}", render_args.video, "Do not write the video");
   render->add_flag("--no-plots{false}", render_args.plots, "Do not write the plots");
@@ -108,6 +121,11 @@ int main(int argc, char** argv) {
   } catch (const skyherd::NonFiniteError& e) {
     std::cerr << "skyherd: run stopped: " << e.what() << "\n";
     return 3;
+  } catch (const skyherd::RenderError& e) {  // skyherd render
+    std::cerr << "skyherd: not rendered: " << e.what()
+              << "\n(nothing partial was written: the run's data files, and any earlier video or frames of "
+                 "the same name, are as they were)\n";
+    return kRenderFailed;
   } catch (const std::exception& e) {
     std::cerr << "skyherd: error: " << e.what() << "\n";
     return 1;

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "core/errors.hpp"
@@ -46,6 +47,57 @@ class Progress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+namespace fs = std::filesystem;
+
+// An output of `skyherd render` (video, frames directory, still) written
+// under a hidden temporary name in the run directory and renamed into place
+// by commit() once it is complete, replacing an earlier one; removed if never
+// committed. So RUN_DIR/NAME.mp4 is never a partial video: a failed or
+// interrupted render leaves the earlier file as it was.
+class PendingOutput {
+ public:
+  // run_dir/name; the temporary is run_dir/.STEM.tmp-PID.EXT (ffmpeg chooses
+  // the container by the extension).
+  PendingOutput(const std::string& run_dir, const std::string& name) : final_(run_dir + "/" + name) {
+    const fs::path n(name);
+    tmp_ = run_dir + "/." + n.stem().string() + ".tmp-" + std::to_string(::getpid()) + n.extension().string();
+    std::error_code ec;
+    fs::remove_all(tmp_, ec);
+  }
+  ~PendingOutput() {
+    if (committed_) return;
+    std::error_code ec;
+    fs::remove_all(tmp_, ec);
+  }
+  PendingOutput(const PendingOutput&) = delete;
+  PendingOutput& operator=(const PendingOutput&) = delete;
+
+  const std::string& tmp() const { return tmp_; }
+  const std::string& final_path() const { return final_; }
+  // Messages name the file the user asked for, not the temporary.
+  std::string renamed(std::string msg) const {
+    for (size_t at; (at = msg.find(tmp_)) != std::string::npos;) msg.replace(at, tmp_.size(), final_);
+    return msg;
+  }
+  void commit() {
+    if (!fs::exists(tmp_)) return;  // nothing was written (e.g. no frame for a still)
+    if (fs::is_directory(tmp_) && fs::exists(final_)) {
+      const std::string old = tmp_ + ".old";
+      fs::rename(final_, old);
+      fs::rename(tmp_, final_);
+      std::error_code ec;
+      fs::remove_all(old, ec);
+    } else {
+      fs::rename(tmp_, final_);  // a file replaces a file in one step
+    }
+    committed_ = true;
+  }
+
+ private:
+  std::string final_, tmp_;
+  bool committed_ = false;
+};
+
 }  // namespace
 
 SceneInfo scene_info_of(const Scenario& s) {
@@ -62,33 +114,62 @@ SceneInfo scene_info_of(const Scenario& s) {
 }
 
 RenderSettings render_settings_for(const Scenario& s, const std::vector<std::string>& render_sets) {
-  (void)s;  // once the schema has render.* rows: start from s.render instead of the defaults
-  return render_settings_with(RenderSettings{}, render_sets);
+  return render_settings_with(s.render, render_sets);
 }
 
 std::vector<std::string> render_run_outputs(const std::string& run_dir, const Scenario& s,
                                             const RenderRunOptions& opt) {
   std::vector<std::string> written;
   const SceneInfo info = scene_info_of(s);
+  std::string render_failure;  // the video's (frames', still's) RenderError, reported after the plots
   if (opt.video || opt.frames || opt.still_s) {
+    std::optional<PendingOutput> video, frames, still;
     RenderOutputs out;
-    if (opt.video) out.video_path = run_dir + "/" + opt.video_name;
-    if (opt.frames) out.frames_dir = run_dir + "/" + opt.frames_dir;
+    if (opt.video) out.video_path = video.emplace(run_dir, opt.video_name).tmp();
+    if (opt.frames) out.frames_dir = frames.emplace(run_dir, opt.frames_dir).tmp();
     if (opt.still_s) {
-      out.still_path = run_dir + "/" + opt.still_name;
+      out.still_path = still.emplace(run_dir, opt.still_name).tmp();
       out.still_at_s = *opt.still_s;
     }
+    out.ffmpeg = opt.ffmpeg;
     Progress progress(opt.progress);
     if (opt.video || opt.frames)
       out.on_frame = [&](const FrameData& f, const ImageView&) { progress.update(f.index, f.t_s); };
-    render_recorded_run(run_dir, info, opt.settings, out);
-    progress.done();
-    if (opt.video) written.push_back(out.video_path);
-    if (opt.frames) written.push_back(out.frames_dir + "/");
-    if (opt.still_s) written.push_back(out.still_path);
+    try {
+      render_recorded_run(run_dir, info, opt.settings, out);
+      progress.done();
+      // Every output is complete: into place, all of them.
+      for (std::optional<PendingOutput>* o : {&video, &frames, &still})
+        if (*o) (*o)->commit();
+    } catch (const RenderError& e) {
+      // The temporaries are removed; nothing partial keeps the output's name.
+      progress.done();
+      std::string msg = e.what();
+      for (std::optional<PendingOutput>* o : {&video, &frames, &still})
+        if (*o) msg = (*o)->renamed(msg);
+      render_failure = msg;
+    } catch (const InputError& e) {
+      std::string msg = e.what();
+      for (std::optional<PendingOutput>* o : {&video, &frames, &still})
+        if (*o) msg = (*o)->renamed(msg);
+      throw InputError(msg);
+    }
+    if (render_failure.empty()) {
+      if (opt.video) written.push_back(video->final_path());
+      if (opt.frames) written.push_back(frames->final_path() + "/");
+      if (opt.still_s) written.push_back(still->final_path());
+    }
   }
-  if (opt.plots)
-    for (const std::string& p : make_plots(run_dir, info)) written.push_back(p);
+  // The figures come from the run's data files, not the frames: drawn even
+  // when the video failed.
+  if (opt.plots) {
+    try {
+      for (const std::string& p : make_plots(run_dir, info)) written.push_back(p);
+    } catch (const RenderError& e) {
+      render_failure += (render_failure.empty() ? "" : "; and ") + std::string(e.what());
+    }
+  }
+  if (!render_failure.empty()) throw RenderError(render_failure);
   return written;
 }
 
@@ -131,12 +212,15 @@ int run_render_command(const RenderCommandArgs& a) {
 // ------------------------------------------------------------------ LiveVideo
 
 LiveVideo::LiveVideo(const Scenario& s, const RenderSettings& rs, const std::string& video_path,
-                     const std::string& frames_dir)
-    : dt_s_(s.dt_s) {
+                     const std::string& frames_dir, const std::string& ffmpeg)
+    : frames_dir_(frames_dir), dt_s_(s.dt_s) {
+  std::error_code ec;
+  frames_dir_existed_ = !frames_dir.empty() && fs::exists(frames_dir, ec);
   guarded([&] {
     RenderOutputs out;
     out.video_path = video_path;
     out.frames_dir = frames_dir;
+    out.ffmpeg = ffmpeg;
     out.on_frame = [this](const FrameData& f, const ImageView& im) {
       ++frames_;
       if (callback_) callback_(f, im);
@@ -159,6 +243,10 @@ void LiveVideo::guarded(F&& f) {
   } catch (const std::exception& e) {
     error_ = e.what();
     renderer_.reset();  // stops ffmpeg, removes the partial video
+    if (!frames_dir_.empty() && !frames_dir_existed_) {  // and the frames written so far
+      std::error_code ec;
+      fs::remove_all(frames_dir_, ec);
+    }
   }
 }
 

@@ -25,9 +25,9 @@ class RunRenderer;
 // The renderer's view of a scenario.
 SceneInfo scene_info_of(const Scenario& s);
 
-// The render settings of a run: the scenario's (defaults until the schema
-// has a `render:` block) with `render.key=value` assignments applied and
-// checked. Throws InputError.
+// The render settings of a run: the scenario's `render:` block (s.render)
+// with `render.key=value` assignments applied in order, then checked.
+// Throws InputError.
 RenderSettings render_settings_for(const Scenario& s, const std::vector<std::string>& render_sets);
 
 // --- skyherd render RUN_DIR ------------------------------------------------
@@ -45,9 +45,11 @@ struct RenderCommandArgs {
 };
 
 // Renders a recorded run: the video (and frames) from its trajectory.csv and
-// scenario.yaml, and the figures. Prints what it wrote on stdout. Throws
-// InputError (bad arguments or run files: exit 2) and RenderError (ffmpeg or
-// gnuplot missing or failing, no GL context: exit 1).
+// scenario.yaml (its render: block, then --camera and --set render.k=v), and
+// the figures. Prints what it wrote on stdout. Throws InputError (bad
+// arguments or run files: exit 2) and RenderError (ffmpeg or gnuplot missing
+// or failing, no GL context: exit 4; the run's files are untouched and no
+// partial output is left).
 int run_render_command(const RenderCommandArgs& args);
 
 // --- after a run -------------------------------------------------------------
@@ -62,10 +64,15 @@ struct RenderRunOptions {
   std::optional<double> still_s;       // one PNG at this simulated time ...
   std::string still_name = "still.png";  // ... named so
   bool progress = false;               // progress line on stderr
+  std::string ffmpeg = "ffmpeg";       // program, searched on PATH unless it has a '/'
 };
 
 // Renders the outputs of a finished run directory. Returns the files written.
-// Throws RenderError / InputError; the run's data files are never touched.
+// Throws InputError / RenderError; the run's data files are never touched.
+// The video, frames and still are written under temporary names and renamed
+// into place only when all are complete: on a failure none of them is (an
+// earlier one of the same name stays as it was). The figures are drawn even
+// when the video failed; the RenderError then comes after them.
 std::vector<std::string> render_run_outputs(const std::string& run_dir, const Scenario& s,
                                             const RenderRunOptions& opt);
 
@@ -85,12 +92,13 @@ std::vector<std::string> render_run_outputs(const std::string& run_dir, const Sc
 //
 // Never throws: a failure (ffmpeg missing or dying, no GL context) stops the
 // rendering, is kept, and finish() returns its message ("" when all went
-// well); the partial video is removed. The simulation and its data files are
-// not affected by it.
+// well); the partial video is removed, and so is the frames directory when
+// LiveVideo created it. The simulation and its data files are not affected
+// by it.
 class LiveVideo {
  public:
   LiveVideo(const Scenario& s, const RenderSettings& rs, const std::string& video_path,
-            const std::string& frames_dir = "");
+            const std::string& frames_dir = "", const std::string& ffmpeg = "ffmpeg");
   ~LiveVideo();
   LiveVideo(const LiveVideo&) = delete;
   LiveVideo& operator=(const LiveVideo&) = delete;
@@ -111,6 +119,8 @@ class LiveVideo {
   std::unique_ptr<RunRenderer> renderer_;
   std::function<void(const FrameData&, const ImageView&)> callback_;
   std::string error_;
+  std::string frames_dir_;
+  bool frames_dir_existed_ = false;  // not ours to remove on a failure
   bool finished_ = false;
   std::int64_t frames_ = 0;
   std::int64_t last_replans_ = -1;  // as NavigatorLog

@@ -3,14 +3,13 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "agents/sheep_behaviour.hpp"
 #include "apps/event_log.hpp"
 #include "apps/navigator_log.hpp"
 #include "apps/render_command.hpp"
-#include <iostream>
-#include <memory>
 #include "apps/run_dir.hpp"
 #include "apps/simulation.hpp"
 #include "apps/trajectory_writer.hpp"
@@ -176,10 +175,15 @@ RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
   j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out.summary_json = j.dump(2) + "\n";
   write_text(dir.file("summary.json"), out.summary_json);
+  // A failed video is never fatal: the data files, all written above, are the
+  // result. finish() removes a partial video and frames; the caller reports
+  // the error once the directory is in place.
   if (video) {
-    // A failed video is reported, never fatal: the data files are the result.
-    const std::string video_error = video->finish();
-    if (!video_error.empty()) std::cerr << "skyherd: video not written: " << video_error << "\n";
+    out.render_error = video->finish();
+    // The message names the files where the run directory will be.
+    const std::string tmp = dir.file(""), final_dir = dir.final_path() + "/";
+    for (size_t at; (at = out.render_error.find(tmp)) != std::string::npos;)
+      out.render_error.replace(at, tmp.size(), final_dir);
   }
   dir.commit();
   return out;

@@ -13,7 +13,9 @@ struct RunOptions {
   bool progress = false;  // progress line on stderr
   bool video = false;     // render DIR/video.mp4 while running (skyherd run --video)
   bool frames = false;    // render DIR/frames/NNNNNN.png while running (--frames)
-  std::vector<std::string> render_sets;  // render.key=value for the video
+  // render.key=value applied to the scenario's render: block for the video
+  // (the CLI puts them into the scenario instead, so that scenario.yaml has them).
+  std::vector<std::string> render_sets{};
 };
 
 struct RunSummary {
@@ -22,9 +24,16 @@ struct RunSummary {
   std::int64_t steps = 0;
   int sheep_in_goal = 0;
   std::string summary_json;  // the text written to summary.json
+  // Why the video or frames (RunOptions::video, frames) could not be made
+  // ("" when they were, or were not asked for): ffmpeg missing or failing, no
+  // GL context. The run directory is committed all the same, with every data
+  // file and without the video or frames (no partial files); the CLI reports
+  // it after the run, exit status 4.
+  std::string render_error;
 };
 
 // Throws NonFiniteError (no run directory is left) or std::runtime_error.
+// A failed video is not thrown: RunSummary::render_error.
 RunSummary run_scenario(const Scenario& s, const RunOptions& opt);
 
 }  // namespace skyherd

@@ -9,6 +9,7 @@
 
 #include "core/dwa_params.hpp"
 #include "core/limits.hpp"
+#include "core/render_settings.hpp"
 #include "core/vec.hpp"
 
 namespace skyherd {
@@ -173,6 +174,9 @@ struct Scenario {
   SheepSpec sheep;
   NavigatorSpec navigator;
   int record_every = 1;      // write every k-th step to trajectory.csv
+  // How the run is rendered (skyherd run --video, skyherd render): the
+  // render: block. It does not change the simulation.
+  RenderSettings render;
 
   // Number of integration steps in the full duration.
   std::int64_t max_steps() const;

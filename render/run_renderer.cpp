@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/errors.hpp"
+#include "core/number_format.hpp"
 #include "render/backend.hpp"
 #include "render/frame_sink.hpp"
 #include "render/png_writer.hpp"
@@ -66,8 +67,8 @@ RenderStats RunRenderer::finish() {
     if (frames_) frames_->close();
   }
   if (!out_.still_path.empty() && !still_written_)
-    throw RenderError("no frame at or after t = " + std::to_string(out_.still_at_s) + " s for " + out_.still_path +
-                      " (the run ends before)");
+    throw InputError("no frame at or after t = " + format_number(out_.still_at_s) + " s for " + out_.still_path +
+                     " (the run ends before: a time within the run)");
   st.frames = builder_.frames_emitted();
   st.drawn = drawn_;
   st.seconds = now_s() - t0_;

@@ -52,7 +52,8 @@ class RunRenderer {
   RunRenderer& operator=(const RunRenderer&) = delete;
 
   FrameDataBuilder& builder() { return builder_; }
-  // Emits the last frame and closes the outputs. Throws RenderError.
+  // Emits the last frame and closes the outputs. Throws RenderError, and
+  // InputError when a still was asked for after the run's end.
   RenderStats finish();
 
  private:

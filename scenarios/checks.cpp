@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -84,6 +85,19 @@ void check_dwa_relations(const Scenario& s, const Locations& w) {
                " (d_far > d_near)");
 }
 
+// H.264 with yuv420p halves the chroma planes: an even width and height
+// (the range of the rows already keeps them positive, >= 16).
+void check_render(const Scenario& s, const Locations& w) {
+  for (const auto& [path, pixels] : {std::pair<const char*, int>{"render.width", s.render.width},
+                                     std::pair<const char*, int>{"render.height", s.render.height}}) {
+    if (pixels % 2 == 0) continue;
+    const std::string allowed = schema::allowed(*schema::find(path));  // "an integer from ..."
+    fail(locate(w, path), path,
+         std::to_string(pixels) + " is odd (an even " + allowed.substr(3) +
+             ", for H.264 video with yuv420p)");
+  }
+}
+
 void check_relations(const Scenario& s, const Locations& w) {
   relation(s.duration_s >= s.dt_s, w, "duration", "dt",
            "duration = " + sec(s.duration_s) + " is shorter than dt = " + sec(s.dt_s) +
@@ -134,6 +148,7 @@ void check_relations(const Scenario& s, const Locations& w) {
              "spread_max = " + m(r.spread_max_m) +
                  " is less than spread_min = " + m(r.spread_min_m) + " (spread_max >= spread_min)");
   }
+  check_render(s, w);
 }
 
 // The initial sheep positions; a placement failure gets sheep.placement's location.

@@ -17,6 +17,7 @@ namespace skyherd {
 //     horizon >= period, prediction_dt <= horizon, d_far > d_near; where a
 //     Strömbom step is used (strombom sheep in the world or the internal
 //     model, the strombom navigator's fixed_step) sheep.strombom.step >= dt;
+//     render.width and render.height even (H.264 with yuv420p);
 //  4. initial bodies: every sheep and the navigator start at z >= r_indiv, no
 //     two closer than 2 r_indiv.
 void finish_scenario(Scenario* s, const Locations& where);

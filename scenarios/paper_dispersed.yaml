@@ -142,5 +142,33 @@ navigator:
       weight: 1.0           # weight of the altitude critic [-]
       z_min: 5              # soft altitude threshold (the hard floor is bodies.altitude_floor) [m]
 
+render:                     # skyherd run --video, skyherd render (docs/render.md); never changes the run
+  camera: follow            # fixed | follow | orbit
+  width: 1280               # frame width, even [px]
+  height: 720               # frame height, even [px]
+  fps: 30                   # video frames per second [1/s]
+  playback: 4               # playback speed: simulated seconds per video second (200 s -> 50 s of video)
+  fov: 45                   # vertical field of view [deg]
+  azimuth: 25               # direction the camera looks from, from +x towards +y [deg]
+  elevation: 30             # height of that direction above the horizon [deg]
+  fixed:                    # camera: fixed
+    position: [0, 0, 0]     # camera position; equal to look_at: frame the scene automatically [m]
+    look_at: [0, 0, 0]      # point it looks at [m]
+  follow:                   # camera: follow
+    distance: 0             # distance to the flock's centroid; 0: fit the flock and the navigator [m]
+  orbit:                    # camera: orbit
+    center: [0, 0, 0]       # point it circles and looks at [m]
+    radius: 0               # horizontal radius; 0: centre, radius and height from the scene [m]
+    height: 30              # height above the centre [m]
+    period: 60              # simulated seconds per revolution [s]
+  trail: 4                  # length of the fading trails; 0: none [s]
+  halos: false              # translucent shells at r_safe around every agent
+  sensing_halo: false       # the navigator's sensing sphere R_d as three rings
+  path: true                # the dwa navigator's chosen predicted path
+  drop_lines: true          # faint vertical lines to the ground (at most 101 agents)
+  overlay: true             # text: time, navigator mode, sheep in the goal, contacts
+  grid: 10                  # ground grid spacing [m]
+  min_pixel_radius: 2.5     # spheres never drawn smaller than this on screen; 0: true size [px]
+
 output:
   record_every: 1           # write every k-th step to trajectory.csv

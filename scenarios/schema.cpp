@@ -156,6 +156,10 @@ const std::vector<Choice> kStrombomRepulsions = {
 const std::vector<Choice> kStrombomStepModes = {
     {"tracking", static_cast<int>(StrombomStepMode::Tracking)},
     {"fixed_step", static_cast<int>(StrombomStepMode::FixedStep)}};
+const std::vector<Choice> kCameraTypes = {
+    {"fixed", static_cast<int>(CameraType::Fixed)},
+    {"follow", static_cast<int>(CameraType::Follow)},
+    {"orbit", static_cast<int>(CameraType::Orbit)}};
 const std::vector<Choice> kIgnoreShapes = {
     {"none", static_cast<int>(IgnoreShapeParam::None)},
     {"cylinder", static_cast<int>(IgnoreShapeParam::Cylinder)},
@@ -498,6 +502,81 @@ std::vector<Entry> dwa_rows() {
   };
 }
 
+// How the run is rendered (core/render_settings.hpp, docs/render.md): read
+// and range-checked like every block, but it never changes the simulation.
+// The camera keys of every camera type are read whatever render.camera is
+// (so --camera on `skyherd render` can switch between configured cameras).
+// Width and height must also be even (checks.cpp). render/render_settings.cpp
+// lists the same keys for `skyherd render --set render.k=v`.
+std::vector<Entry> render_rows() {
+  auto in_units = [](Entry e, std::string unit) {
+    e.unit = std::move(unit);
+    return e;
+  };
+  auto point = [](Entry e) {
+    e.default_value = Vec3(Vec3::Zero());
+    return e;
+  };
+  const Range degrees_fov{1, false, 150, false};          // [1, 150]
+  const Range degrees_turn{-360, false, 360, false};      // [-360, 360]
+  const Range degrees_elevation{-89, false, 89, false};   // [-89, 89]
+  const Range pixels_radius{0, false, 64, false};         // [0, 64]
+  return {
+      choice("render.camera", kCameraTypes, "follow",
+             "camera: fixed (render.fixed.*), follow (tracks the flock's centroid) or orbit "
+             "(render.orbit.*)",
+             FIELD(render.camera)),
+      in_units(integer("render.width", 16, 7680, 1280, "frame width, even", FIELD(render.width)),
+               "px"),
+      in_units(integer("render.height", 16, 4320, 720, "frame height, even", FIELD(render.height)),
+               "px"),
+      in_units(integer("render.fps", 1, 240, 30, "video frames per second", FIELD(render.fps)),
+               "1/s"),
+      real("render.playback", kPositive, 4.0, "s",
+           "playback speed: simulated seconds per video second", FIELD(render.playback)),
+      real("render.fov", degrees_fov, 45.0, "deg", "vertical field of view", FIELD(render.fov_deg)),
+      real("render.azimuth", degrees_turn, 25.0, "deg",
+           "direction the camera looks from, from +x towards +y (follow, automatic fixed, orbit "
+           "start)",
+           FIELD(render.azimuth_deg)),
+      real("render.elevation", degrees_elevation, 30.0, "deg",
+           "height of that direction above the horizon", FIELD(render.elevation_deg)),
+      point(vec3("render.fixed.position", "m",
+                 "fixed camera position; equal to look_at: frame the scene automatically",
+                 FIELD(render.fixed_position_m))),
+      point(vec3("render.fixed.look_at", "m", "point the fixed camera looks at",
+                 FIELD(render.fixed_look_at_m))),
+      real("render.follow.distance", kNonNegative, 0.0, "m",
+           "follow camera distance to the flock's centroid (0: fit the flock and the navigator)",
+           FIELD(render.follow_distance_m)),
+      point(vec3("render.orbit.center", "m", "point the orbit camera circles and looks at",
+                 FIELD(render.orbit_center_m))),
+      real("render.orbit.radius", kNonNegative, 0.0, "m",
+           "horizontal orbit radius (0: centre, radius and height from the scene)",
+           FIELD(render.orbit_radius_m)),
+      real("render.orbit.height", kAny, 30.0, "m", "orbit height above the centre",
+           FIELD(render.orbit_height_m)),
+      real("render.orbit.period", kPositive, 60.0, "s", "simulated seconds per revolution",
+           FIELD(render.orbit_period_s)),
+      real("render.trail", kNonNegative, 4.0, "s", "length of the fading trails (0: none)",
+           FIELD(render.trail_s)),
+      flag("render.halos", false, "translucent shells at r_safe around every agent",
+           FIELD(render.halos)),
+      flag("render.sensing_halo", false, "the navigator's sensing sphere (R_d) as three rings",
+           FIELD(render.sensing_halo)),
+      flag("render.path", true, "the dwa navigator's chosen predicted path", FIELD(render.path)),
+      flag("render.drop_lines", true,
+           "faint vertical lines from the agents to the ground (at most 101 agents)",
+           FIELD(render.drop_lines)),
+      flag("render.overlay", true, "text overlay: time, navigator mode, sheep in the goal, contacts",
+           FIELD(render.overlay)),
+      real("render.grid", kPositive, 10.0, "m", "ground grid spacing", FIELD(render.grid_m)),
+      real("render.min_pixel_radius", pixels_radius, 2.5, "px",
+           "spheres are never drawn smaller than this on screen (0: always the true radius)",
+           FIELD(render.min_pixel_radius)),
+  };
+}
+
 std::vector<Entry> output_rows() {
   return {
       integer("output.record_every", 1, INT_MAX, 1, "write every k-th step to trajectory.csv",
@@ -510,7 +589,8 @@ std::vector<Entry> output_rows() {
 std::vector<Entry> build_table() {
   std::vector<Entry> all;
   for (auto part : {run_rows(), sheep_rows(), strombom_sheep_rows(), placement_rows(),
-                    navigator_rows(), strombom_rows(), baseline_rows(), dwa_rows(), output_rows()})
+                    navigator_rows(), strombom_rows(), baseline_rows(), dwa_rows(), render_rows(),
+                    output_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
 }
@@ -629,7 +709,7 @@ std::string allowed(const Entry& e) {
     case Kind::Uint:
       return "an integer from 0 to 18446744073709551615";
     case Kind::Int:
-      return "an integer " + bound_text(e.range, true);
+      return with_unit("an integer " + bound_text(e.range, true), e.unit);
     case Kind::Double: {
       const std::string bound = bound_text(e.range, false);
       return with_unit(bound.empty() ? "a finite number" : "a finite number " + bound, e.unit);

@@ -6,6 +6,11 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh build
 out=${1:-runs/paper_dispersed}
-build/skyherd run scenarios/paper_dispersed.yaml --out "$out" --video
+# Exit status 4: the run and its data files are complete but the video could
+# not be made (docs/render.md, "Errors"): still draw the figures, then fail.
+status=0
+build/skyherd run scenarios/paper_dispersed.yaml --out "$out" --video || status=$?
+if [ "$status" -ne 0 ] && [ "$status" -ne 4 ]; then exit "$status"; fi
 # The paper's figures (distance to goal, trajectories top/side, minimum distances).
 build/skyherd render "$out" --no-video -q
+exit "$status"
