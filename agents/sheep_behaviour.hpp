@@ -53,6 +53,25 @@ class SheepBehaviour {
                              double* min_pair_m = nullptr) = 0;
 };
 
+// A behaviour with a locality the DWA navigator's internal model exploits:
+// the acceleration of a sheep is a function of its own position and velocity
+// and of the sheep and navigator within interaction_radius_m() of it, and of
+// nothing else (no memory between calls, no noise). A candidate's rollout can
+// then recompute only the sheep whose inputs differ from a reference rollout
+// (controllers/dwa/rollout.hpp) and give the same predictions.
+class LocalSheepBehaviour : public SheepBehaviour {
+ public:
+  virtual double interaction_radius_m() const = 0;
+
+  // The capped acceleration of each active sheep k with need[k] != 0 (need:
+  // pop.active() flags; null: every active sheep) into a_out[k], and the
+  // distance from it to its nearest seen sheep into nearest_m[k] (+inf if it
+  // sees none). Other entries are left untouched. The values for sheep k do
+  // not depend on which other sheep are needed.
+  virtual void accelerations_of(const SheepPopulation& pop, const std::uint8_t* need,
+                                Vec3* a_out, double* nearest_m) = 0;
+};
+
 // How an instance is used: the world's own (with its noise), or a
 // navigator's prediction of it (noise-free expectation, docs/sheep_models.md).
 enum class SheepBehaviourUse { World, Prediction };

@@ -103,66 +103,108 @@ Vec3 SheepModel::finish(const SheepPopulation& pop, int i, const SheepTerms& t) 
 }
 
 void SheepModel::accelerations(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m) {
-  prepare(pop);
-  if (use_grid_)
-    accelerations_grid(pop, a_out, min_pair_m);
-  else
-    accelerations_direct(pop, a_out, min_pair_m);
+  nearest_.resize(pop.active());
+  accelerations_of(pop, nullptr, a_out, nearest_.data());
+  if (!min_pair_m) return;
+  // Every pair with an active member is some active sheep's neighbour.
+  double m = std::numeric_limits<double>::infinity();
+  for (double d : nearest_) m = std::min(m, d);
+  *min_pair_m = m;
 }
 
-void SheepModel::accelerations_grid(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m) {
-  double min_d2 = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < pop.active(); ++i) {
-    bool sees_navigator = false;
-    observe(pop, i, &seen_, &sees_navigator);
-    if (min_pair_m)
-      for (int j : seen_) min_d2 = std::min(min_d2, (pop.p_m[j] - pop.p_m[i]).squaredNorm());
-    a_out[i] = finish(pop, i, sheep_terms(params_, r_safe_m_, pop, i, seen_, sees_navigator));
-  }
-  if (min_pair_m) *min_pair_m = std::sqrt(min_d2);
-}
-
-// Small populations: each pair once, its repulsion added to one sheep and
-// subtracted from the other (the navigator's rollouts spend their time here).
-void SheepModel::accelerations_direct(const SheepPopulation& pop, Vec3* a_out,
-                                      double* min_pair_m) {
-  const int n = pop.n, na = pop.active();
+// Sheep i and a run of partners js[0..m): each pair within R_s has its terms
+// computed once and given to each side whose acceleration is wanted. This is
+// the innermost loop of every rollout: the partners within reach are found
+// first, their repulsion weights computed in a loop the compiler vectorises,
+// and the sums of i stay in registers for the run.
+void SheepModel::add_partners(const SheepPopulation& pop, int i, const int* js, int m) {
   const double r2 = sensing_radius_m_ * sensing_radius_m_;
-  sum_p_.assign(na, Vec3::Zero());
-  sum_v_.assign(na, Vec3::Zero());
-  sep_.assign(na, Vec3::Zero());
-  count_.assign(na, 0);
-  double min_d2 = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < na; ++i) {
-    const Vec3 pi = pop.p_m[i];
-    for (int j = i + 1; j < n; ++j) {
-      const Vec3 r = pi - pop.p_m[j];
-      const double d2 = r.squaredNorm();
-      if (d2 > r2) continue;
-      min_d2 = std::min(min_d2, d2);
-      const double d = std::sqrt(d2);
-      const Vec3 rep = d > 0 ? repulsion(r, d, r_safe_m_, params_.delta_m) : Vec3::Zero();
-      sum_p_[i] += pop.p_m[j];
-      sum_v_[i] += pop.v_mps[j];
-      sep_[i] += rep;
-      ++count_[i];
-      if (j < na) {  // a coasting sheep gets no acceleration
-        sum_p_[j] += pi;
-        sum_v_[j] += pop.v_mps[i];
-        sep_[j] -= rep;
-        ++count_[j];
-      }
+  const Vec3 pi = pop.p_m[i];
+  const bool want_i = want_[i] != 0;
+  if (static_cast<int>(near_j_.size()) < m) {
+    near_j_.resize(m);
+    near_d2_.resize(m);
+    near_w_.resize(m);
+  }
+  int* nj = near_j_.data();
+  double* nd2 = near_d2_.data();
+  double* nw = near_w_.data();
+  // Branch-free: whether a partner is within R_s is a coin toss for the
+  // branch predictor, and a mispredicted branch costs more than the test.
+  int c = 0;
+  for (int k = 0; k < m; ++k) {
+    const int j = js[k];
+    const double d2 = (pi - pop.p_m[j]).squaredNorm();
+    nj[c] = j;
+    nd2[c] = d2;
+    c += static_cast<int>((d2 <= r2) & (want_i | (want_[j] != 0)));
+  }
+  const double r_safe = r_safe_m_, delta = params_.delta_m;
+  // Branch-free, so that it vectorises (coincident centres give inf here).
+  for (int k = 0; k < c; ++k) nw[k] = repulsion_weight(std::sqrt(nd2[k]), r_safe, delta);
+  Sums s;  // of i over this run
+  for (int k = 0; k < c; ++k) {
+    const int j = nj[k];
+    // Coincident centres have no direction to separate along.
+    const Vec3 rep = nd2[k] > 0 ? Vec3((pi - pop.p_m[j]) * nw[k]) : Vec3::Zero();
+    if (want_i) {
+      s.p += pop.p_m[j];
+      s.v += pop.v_mps[j];
+      s.sep += rep;
+      s.near2 = std::min(s.near2, nd2[k]);
+    }
+    if (want_[j]) {
+      Sums& t = sums_[j];
+      t.p += pi;
+      t.v += pop.v_mps[i];
+      t.sep -= rep;
+      ++t.count;
+      t.near2 = std::min(t.near2, nd2[k]);
     }
   }
+  if (!want_i || c == 0) return;
+  Sums& t = sums_[i];
+  t.p += s.p;
+  t.v += s.v;
+  t.sep += s.sep;
+  t.count += c;
+  t.near2 = std::min(t.near2, s.near2);
+}
+
+void SheepModel::accelerations_of(const SheepPopulation& pop, const std::uint8_t* need,
+                                  Vec3* a_out, double* nearest_m) {
+  const int n = pop.n, na = pop.active();
+  want_.assign(n, 0);
+  sums_.resize(n);
+  for (int i = 0; i < na; ++i)
+    if (!need || need[i]) {
+      want_[i] = 1;
+      sums_[i] = Sums{};  // the others' sums are never read
+    }
+  prepare(pop);
+  // Each pair once, in an order fixed by the positions alone, so a sheep's
+  // sums do not depend on which other sheep are wanted.
+  const auto run = [&](int i, const int* js, int m) { add_partners(pop, i, js, m); };
+  if (use_grid_) {
+    grid_.for_each_point_partners(want_.data(), run);
+  } else {
+    if (static_cast<int>(all_.size()) < n) {
+      all_.resize(n);
+      for (int k = 0; k < n; ++k) all_[k] = k;
+    }
+    for (int i = 0; i + 1 < n; ++i) run(i, all_.data() + i + 1, n - i - 1);
+  }
+  const double r2 = sensing_radius_m_ * sensing_radius_m_;
   for (int i = 0; i < na; ++i) {
+    if (!want_[i]) continue;
     const bool sees_navigator =
         pop.navigator_p_m != nullptr && (*pop.navigator_p_m - pop.p_m[i]).squaredNorm() <= r2;
-    SheepTerms t = terms_from_sums(params_, pop.p_m[i], pop.v_mps[i], sum_p_[i], sum_v_[i],
-                                   sep_[i], count_[i]);
+    const Sums& u = sums_[i];
+    SheepTerms t = terms_from_sums(params_, pop.p_m[i], pop.v_mps[i], u.p, u.v, u.sep, u.count);
     t.esc = evasion(params_, r_safe_m_, pop, i, sees_navigator);
     a_out[i] = finish(pop, i, t);
+    nearest_m[i] = std::sqrt(u.near2);
   }
-  if (min_pair_m) *min_pair_m = std::sqrt(min_d2);
 }
 
 }  // namespace skyherd

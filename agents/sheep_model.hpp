@@ -4,6 +4,8 @@
 // call SheepModel::accelerations, so there is one implementation of it.
 // Without its alignment term (alignment = false) it is the position-only
 // class the paper's section 3 discusses: the same maths, one term fewer.
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -30,15 +32,21 @@ double smoothed_inflated_distance(double d_m, double r_safe_m, double delta_m);
 // One repulsion of eqs. (v_sep) and (v_esc): the unit vector r/d over
 // dbar(d)^2, for r = p_self - p_other at centre distance d > 0. Shared by
 // separation and evasion, and by every loop that sums them.
-inline Vec3 repulsion(const Vec3& r, double d_m, double r_safe_m, double delta_m) {
+// The repulsion is r times repulsion_weight(d).
+inline double repulsion_weight(double d_m, double r_safe_m, double delta_m) {
   const double h = d_m - 2.0 * r_safe_m;
   const double hp = h > 0 ? h : 0.0;
   // One division, not three: this runs for every pair of every predicted step.
-  return r * (1.0 / (d_m * (hp * hp + delta_m * delta_m)));
+  return 1.0 / (d_m * (hp * hp + delta_m * delta_m));
+}
+inline Vec3 repulsion(const Vec3& r, double d_m, double r_safe_m, double delta_m) {
+  return r * repulsion_weight(d_m, r_safe_m, delta_m);
 }
 
 // Terms of sheep i from its observation: the indices of the sheep it sees
-// (excluding itself) and whether it sees the navigator.
+// (excluding itself) and whether it sees the navigator. The definition, one
+// sheep at a time; SheepModel sums the same pairwise terms once per pair, and
+// the tests check the two against each other.
 SheepTerms sheep_terms(const SheepModelParams& m, double r_safe_m, const SheepPopulation& pop,
                        int i, const std::vector<int>& seen_sheep, bool sees_navigator);
 
@@ -46,7 +54,7 @@ SheepTerms sheep_terms(const SheepModelParams& m, double r_safe_m, const SheepPo
 // the w_ali term when alignment is false (position-only).
 Vec3 reference_velocity(const SheepModelParams& m, const SheepTerms& t, bool alignment = true);
 
-class SheepModel : public SheepBehaviour {
+class SheepModel : public LocalSheepBehaviour {
  public:
   // alignment = false: the position-only model (no v_ali term).
   SheepModel(const SheepModelParams& params, const MotionLimits& limits, double r_safe_m,
@@ -73,6 +81,11 @@ class SheepModel : public SheepBehaviour {
   void accelerations(const SheepPopulation& pop, Vec3* a_out,
                      double* min_pair_m = nullptr) override;
 
+  // R_s: a sheep sees only what lies within it.
+  double interaction_radius_m() const override { return sensing_radius_m_; }
+  void accelerations_of(const SheepPopulation& pop, const std::uint8_t* need, Vec3* a_out,
+                        double* nearest_m) override;
+
   const SheepModelParams& params() const { return params_; }
   const MotionLimits& limits() const { return limits_; }
   bool alignment() const { return alignment_; }
@@ -83,17 +96,28 @@ class SheepModel : public SheepBehaviour {
   MotionLimits limits_;
   double r_safe_m_;
   double sensing_radius_m_;
-  void accelerations_direct(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m);
-  void accelerations_grid(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m);
+  void add_partners(const SheepPopulation& pop, int i, const int* js, int m);
   Vec3 finish(const SheepPopulation& pop, int i, const SheepTerms& t) const;
 
   bool use_grid_ = false;
   SpatialGrid grid_;
-  std::vector<int> seen_;
-  // Per-sheep sums of the direct path: neighbour positions, velocities,
-  // separation, and neighbour counts.
-  std::vector<Vec3> sum_p_, sum_v_, sep_;
-  std::vector<int> count_;
+  // Per sheep: the sums over the sheep it sees (positions, velocities,
+  // separation, count) and the squared distance to the nearest; kept together
+  // so that a pair touches one cache line per side.
+  struct Sums {
+    Vec3 p = Vec3::Zero(), v = Vec3::Zero(), sep = Vec3::Zero();
+    double near2 = std::numeric_limits<double>::infinity();
+    int count = 0;
+  };
+  std::vector<std::uint8_t> want_;  // acceleration wanted (coasting sheep: never)
+  std::vector<Sums> sums_;
+  std::vector<double> nearest_;
+  std::vector<int> all_;  // 0..n-1: the direct path's partner runs
+  // One run's partners within R_s, their squared distances and repulsion
+  // weights: computed in a separate loop so that the square roots and
+  // divisions of a run go two at a time (SSE2) and overlap.
+  std::vector<int> near_j_;
+  std::vector<double> near_d2_, near_w_;
 };
 
 }  // namespace skyherd

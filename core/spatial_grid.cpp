@@ -6,17 +6,16 @@
 
 namespace skyherd {
 
-int SpatialGrid::cell_coord(double x, int axis) const {
-  const double c = std::floor((x - origin_[axis]) / cell_);
-  if (c < 0) return 0;
-  if (c >= dims_[axis]) return dims_[axis] - 1;
-  return static_cast<int>(c);
-}
-
 void SpatialGrid::build(const Vec3* p, int n, double cell_m) {
   p_ = p;
   n_ = n;
-  if (n == 0) return;
+  if (n == 0) {
+    dims_[0] = dims_[1] = dims_[2] = 1;
+    cell_start_.assign(2, 0);
+    cell_of_.clear();
+    order_.clear();
+    return;
+  }
   Vec3 lo = p[0], hi = p[0];
   for (int i = 1; i < n; ++i) {
     lo = lo.cwiseMin(p[i]);
@@ -24,29 +23,39 @@ void SpatialGrid::build(const Vec3* p, int n, double cell_m) {
   }
   // Keep the dense grid at most ~8 cells per point (plus a small floor).
   const double max_cells = 8.0 * n + 64.0;
-  cell_ = cell_m;
+  // A hair wider than asked, so that two points within cell_m of each other
+  // land in adjacent cells whatever the rounding of their cell coordinates.
+  cell_ = cell_m * (1 + 1e-9);
   const Vec3 extent = hi - lo;
-  for (;;) {
-    double cells = 1;
-    for (int a = 0; a < 3; ++a) cells *= std::floor(extent[a] / cell_) + 1;
-    if (cells <= max_cells) break;
-    cell_ *= 1.5;
-  }
   origin_ = lo;
-  for (int a = 0; a < 3; ++a) dims_[a] = static_cast<int>(std::floor(extent[a] / cell_)) + 1;
+  if (!extent.allFinite()) {
+    // Non-finite points (a run about to stop on them): one cell holds all.
+    cell_ = std::numeric_limits<double>::infinity();
+    inv_cell_ = 0;
+    dims_[0] = dims_[1] = dims_[2] = 1;
+  } else {
+    for (;;) {
+      double cells = 1;
+      for (int a = 0; a < 3; ++a) cells *= std::floor(extent[a] / cell_) + 1;
+      if (cells <= max_cells) break;
+      cell_ *= 1.5;
+    }
+    inv_cell_ = 1.0 / cell_;
+    for (int a = 0; a < 3; ++a) dims_[a] = static_cast<int>(std::floor(extent[a] / cell_)) + 1;
+  }
   const int n_cells = dims_[0] * dims_[1] * dims_[2];
   cell_start_.assign(n_cells + 1, 0);
-  std::vector<int> cell_of(n);
+  cell_of_.resize(n);
   for (int i = 0; i < n; ++i) {
     const int c = (cell_coord(p[i].z(), 2) * dims_[1] + cell_coord(p[i].y(), 1)) * dims_[0] +
                   cell_coord(p[i].x(), 0);
-    cell_of[i] = c;
+    cell_of_[i] = c;
     ++cell_start_[c + 1];
   }
   for (int c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(n);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < n; ++i) order_[fill[cell_of[i]]++] = i;  // stable: by index
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = i;  // stable: by index
 }
 
 double min_pair_distance(const std::vector<Vec3>& p, double initial_cell_m) {

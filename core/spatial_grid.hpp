@@ -22,38 +22,119 @@ class SpatialGrid {
   // Any r works; r <= cell size is cheapest. Order: by cell, then by index.
   template <class F>
   void for_each_within(const Vec3& q, double r, F&& f) const;
+  // Calls f(c) for every cell c that may hold a point within the box
+  // [lo, hi], for callers that keep their own per-cell lists (see cell_of()).
+  template <class F>
+  void for_each_cell_in_box(const Vec3& lo, const Vec3& hi, F&& f) const;
+  // The cell a point at q would lie in (clamped to the grid).
+  int cell_index(const Vec3& q) const {
+    return (cell_coord(q.z(), 2) * dims_[1] + cell_coord(q.y(), 1)) * dims_[0] + cell_coord(q.x(), 0);
+  }
+
+  // Candidate pairs, each once, grouped by point for loops that keep one
+  // side's sums in registers: calls f(i, js, m) with a point i and partners
+  // js[0..m), such that over all calls every unordered pair of points in the
+  // same or adjacent cells (so every pair within cell_m() of each other)
+  // appears exactly once as (i, js[k]); the caller filters by distance. With
+  // flag (one entry per point) not null, cell pairs in which no point is
+  // flagged are left out. The order (by cell, a fixed half stencil of
+  // neighbour cells, then by index) depends only on the points, so sums over
+  // it are reproducible.
+  template <class F>
+  void for_each_point_partners(const std::uint8_t* flag, F&& f) const;
 
   int size() const { return n_; }
   double cell_m() const { return cell_; }
+  int n_cells() const { return dims_[0] * dims_[1] * dims_[2]; }
+  int cell_of(int i) const { return cell_of_[i]; }  // the cell point i lies in
 
  private:
-  int cell_coord(double x, int axis) const;
+  // The cell coordinate of x along an axis, clamped to the grid.
+  int cell_coord(double x, int axis) const {
+    const double c = (x - origin_[axis]) * inv_cell_;
+    if (!(c >= 0)) return 0;  // also NaN
+    const int last = dims_[axis] - 1;
+    return c >= last ? last : static_cast<int>(c);  // c >= 0: truncation is floor
+  }
   const Vec3* p_ = nullptr;
   int n_ = 0;
   double cell_ = 1;
+  double inv_cell_ = 1;
   Vec3 origin_ = Vec3::Zero();
   int dims_[3] = {1, 1, 1};
   std::vector<int> cell_start_;  // size cells+1, into order_
   std::vector<int> order_;       // point indices sorted by cell, then index
+  std::vector<int> cell_of_;     // per point
+  std::vector<int> fill_;        // scratch of build
+  mutable std::vector<std::uint8_t> cell_flag_;  // scratch of for_each_point_partners
+  mutable std::vector<int> partners_;            // scratch of for_each_point_partners
 };
 
 template <class F>
-void SpatialGrid::for_each_within(const Vec3& q, double r, F&& f) const {
+void SpatialGrid::for_each_cell_in_box(const Vec3& box_lo, const Vec3& box_hi, F&& f) const {
   if (n_ == 0) return;
-  const double r2 = r * r;
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = cell_coord(q[a] - r, a);
-    hi[a] = cell_coord(q[a] + r, a);
+    lo[a] = cell_coord(box_lo[a], a);
+    hi[a] = cell_coord(box_hi[a], a);
   }
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y)
-      for (int x = lo[0]; x <= hi[0]; ++x) {
+      for (int x = lo[0]; x <= hi[0]; ++x) f((z * dims_[1] + y) * dims_[0] + x);
+}
+
+template <class F>
+void SpatialGrid::for_each_within(const Vec3& q, double r, F&& f) const {
+  const double r2 = r * r;
+  const Vec3 rv = Vec3::Constant(r);
+  for_each_cell_in_box(q - rv, q + rv, [&](int c) {
+    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      const int j = order_[k];
+      const double d2 = (p_[j] - q).squaredNorm();
+      if (d2 <= r2) f(j, d2);
+    }
+  });
+}
+
+template <class F>
+void SpatialGrid::for_each_point_partners(const std::uint8_t* flag, F&& f) const {
+  if (n_ < 2) return;
+  const int n_cells = dims_[0] * dims_[1] * dims_[2];
+  // Cells holding a flagged point; a cell pair without one is skipped whole.
+  cell_flag_.assign(n_cells, flag ? 0 : 1);
+  if (flag)
+    for (int i = 0; i < n_; ++i)
+      if (flag[i]) cell_flag_[cell_of_[i]] = 1;
+  // Half of the 26 neighbour offsets (those after (0,0,0) in z, y, x order):
+  // with the cell itself they reach every pair of adjacent cells once.
+  static constexpr int kHalf[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},  {-1, -1, 1},
+                                       {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1},  {1, 0, 1},
+                                       {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+  for (int z = 0; z < dims_[2]; ++z)
+    for (int y = 0; y < dims_[1]; ++y)
+      for (int x = 0; x < dims_[0]; ++x) {
         const int c = (z * dims_[1] + y) * dims_[0] + x;
-        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          const int j = order_[k];
-          const double d2 = (p_[j] - q).squaredNorm();
-          if (d2 <= r2) f(j, d2);
+        const int b0 = cell_start_[c], b1 = cell_start_[c + 1];
+        if (b0 == b1) continue;
+        // The cell's own points (when flagged), then those of its
+        // half-stencil cells: the partners of its k-th point are this list
+        // from k + 1 on (from the start when the cell is not flagged).
+        const bool own = cell_flag_[c] != 0;
+        partners_.clear();
+        if (own) partners_.assign(order_.begin() + b0, order_.begin() + b1);
+        for (const auto& o : kHalf) {
+          const int xx = x + o[0], yy = y + o[1], zz = z + o[2];
+          if (xx < 0 || yy < 0 || xx >= dims_[0] || yy >= dims_[1] || zz >= dims_[2]) continue;
+          const int c2 = (zz * dims_[1] + yy) * dims_[0] + xx;
+          if ((!own && !cell_flag_[c2]) || cell_start_[c2] == cell_start_[c2 + 1]) continue;
+          partners_.insert(partners_.end(), order_.begin() + cell_start_[c2],
+                           order_.begin() + cell_start_[c2 + 1]);
+        }
+        const int len = static_cast<int>(partners_.size());
+        if (len == 0) continue;
+        for (int k = 0; k < b1 - b0; ++k) {
+          const int skip = own ? k + 1 : 0;
+          f(order_[b0 + k], partners_.data() + skip, len - skip);
         }
       }
 }

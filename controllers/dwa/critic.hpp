@@ -4,6 +4,7 @@
 // rollout; J is the sum of weight x score. Shaped after Nav2 DWB's
 // TrajectoryCritic: prepare once per replan (the PlanContext), score each
 // candidate. docs/navigator.md gives every formula beside the paper's.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,15 @@ double target_radius(const PlanContext& ctx, const Rollout& r, int step, const V
 double nearest_target_distance(const PlanContext& ctx, const Rollout& r, int step);
 // The paper's violation cost delta (1 + delta): linear when small, quadratic when large.
 inline double violation_cost(double delta) { return delta * (1.0 + delta); }
+// x^e for the shape exponents of the critics; the common whole exponents by
+// multiplication (std::pow is ~20 ns and runs per sheep per predicted step).
+inline double shape_power(double x, double e) {
+  if (e == 1) return x;
+  if (e == 2) return x * x;
+  if (e == 3) return x * x * x;
+  if (e == 4) return (x * x) * (x * x);
+  return std::pow(x, e);
+}
 
 class Critic {
  public:

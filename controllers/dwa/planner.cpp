@@ -40,8 +40,11 @@ Plan Planner::plan(const PlanContext& ctx, const PredictionStart& start) {
   Plan p;
   const int n = static_cast<int>(candidates_.size());
   p.scores.resize(n);
+  // The zero candidate rolled out once in full; every candidate then
+  // recomputes only the sheep it can reach (InternalModel::roll_out).
+  models_[0].roll_out_reference(start, candidates_[zero_index()], &reference_);
   pool_.run(n, [&](int k, int thread) {
-    models_[thread].roll_out(start, candidates_[k], &rollouts_[thread]);
+    models_[thread].roll_out(start, candidates_[k], &rollouts_[thread], &reference_);
     p.scores[k] = evaluate(ctx, rollouts_[thread]);
   });
   // Least J among the feasible; strict < keeps the lower index on ties.
@@ -50,7 +53,7 @@ Plan Planner::plan(const PlanContext& ctx, const PredictionStart& start) {
     if (p.scores[k].feasible && (best < 0 || p.scores[k].J < p.scores[best].J)) best = k;
   p.none_feasible = best < 0;
   p.chosen = p.none_feasible ? brake_index() : best;
-  models_[0].roll_out(start, candidates_[p.chosen], &rollouts_[0]);
+  models_[0].roll_out(start, candidates_[p.chosen], &rollouts_[0], &reference_);
   p.chosen_path_m = rollouts_[0].nav_p_m;
   return p;
 }

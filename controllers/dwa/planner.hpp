@@ -42,7 +42,8 @@ class Planner {
 
   const std::vector<Candidate>& candidates() const { return candidates_; }
   const std::vector<std::unique_ptr<Critic>>& critics() const { return critics_; }
-  int brake_index() const { return 1; }  // generate_candidates puts it second
+  int zero_index() const { return 0; }   // generate_candidates puts it first
+  int brake_index() const { return 1; }  // and the brake second
 
  private:
   CandidateScore evaluate(const PlanContext& ctx, const Rollout& r) const;
@@ -52,6 +53,7 @@ class Planner {
   WorkerPool pool_;
   std::vector<InternalModel> models_;  // one per thread
   std::vector<Rollout> rollouts_;      // one per thread
+  ReferenceRollout reference_;         // of the zero candidate, per replan
 };
 
 }  // namespace skyherd

@@ -28,7 +28,7 @@ double PositionCritic::r_align(const PlanContext& ctx, const Rollout& r) const {
   const double behind = rel_n > 0 ? -rel.dot(u) / rel_n : 0.0;
   // The standoff is measured to the nearest member, so it holds for any cluster size.
   const double gap = nearest_target_distance(ctx, r, T) - p_.standoff_m;
-  return std::pow(0.5 * (1.0 + behind), p_.kappa) * std::exp(-(gap * gap) / (p_.sigma_m * p_.sigma_m));
+  return shape_power(0.5 * (1.0 + behind), p_.kappa) * std::exp(-(gap * gap) / (p_.sigma_m * p_.sigma_m));
 }
 
 double PositionCritic::r_prog(const PlanContext& ctx, const Rollout& r) const {

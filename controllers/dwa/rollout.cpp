@@ -8,12 +8,6 @@
 
 namespace skyherd {
 
-InternalModel::InternalModel(const SheepBehaviour& sheep_model, const RolloutConfig& cfg)
-    : sheep_(sheep_model.clone()), cfg_(cfg) {}
-
-InternalModel::InternalModel(const InternalModel& o)
-    : sheep_(o.sheep_->clone()), cfg_(o.cfg_), p_(o.p_), v_(o.v_), a_(o.a_) {}
-
 namespace {
 
 void record_step(int j, const Vec3& nav_p, const std::vector<Vec3>& p, Rollout* out) {
@@ -32,7 +26,160 @@ void record_step(int j, const Vec3& nav_p, const std::vector<Vec3>& p, Rollout* 
 
 }  // namespace
 
-void InternalModel::roll_out(const PredictionStart& start, const Candidate& c, Rollout* out) {
+InternalModel::InternalModel(const SheepBehaviour& sheep_model, const RolloutConfig& cfg)
+    : sheep_(sheep_model.clone()),
+      local_(dynamic_cast<LocalSheepBehaviour*>(sheep_.get())),
+      cfg_(cfg) {}
+
+InternalModel::InternalModel(const InternalModel& o)
+    : sheep_(o.sheep_->clone()),
+      local_(dynamic_cast<LocalSheepBehaviour*>(sheep_.get())),
+      cfg_(o.cfg_) {}
+
+void InternalModel::roll_out(const PredictionStart& start, const Candidate& c, Rollout* out,
+                             const ReferenceRollout* ref) {
+  run(start, c, out, ref && ref->valid && local_ ? ref : nullptr, nullptr);
+}
+
+void InternalModel::roll_out_reference(const PredictionStart& start, const Candidate& c,
+                                       ReferenceRollout* ref) {
+  ref->valid = false;
+  run(start, c, &ref->rollout, nullptr, local_ ? ref : nullptr);
+  ref->valid = local_ != nullptr;
+}
+
+// Which active sheep may get another acceleration at step j than in the
+// reference: those whose own state differs already, those near a navigator
+// that is elsewhere than the reference's, and those near (at its position or
+// at its reference position) a sheep whose state differs. Every other active
+// sheep sees exactly what it saw in the reference. A margin on the radius
+// costs a little time and never a wrong prediction.
+void InternalModel::mark_changed_inputs(const SheepPopulation& pop, int j,
+                                        const ReferenceRollout& ref) {
+  const int na = pop.active();
+  need_.assign(na, 0);
+  for (int k : changed_list_) need_[k] = 1;  // changed sheep are active
+  const Vec3& nav = *pop.navigator_p_m;
+  const Vec3& nav_ref = ref.rollout.nav_p_m[j];
+  if (nav == nav_ref && changed_list_.empty()) return;
+  // The sheep still unmarked, listed per cell of the reference grid (whose
+  // positions are those of every sheep whose state has not changed); a
+  // query only looks at those, so once a flock has changed it costs little.
+  const SpatialGrid& grid = ref.grids[j];
+  const int n_cells = grid.n_cells();
+  cell_begin_.assign(n_cells + 1, 0);
+  for (int i = 0; i < na; ++i)
+    if (!need_[i]) ++cell_begin_[grid.cell_of(i) + 1];
+  for (int c = 0; c < n_cells; ++c) cell_begin_[c + 1] += cell_begin_[c];
+  cell_len_.assign(n_cells, 0);
+  unmarked_.resize(na);
+  for (int i = 0; i < na; ++i)
+    if (!need_[i]) {
+      const int c = grid.cell_of(i);
+      unmarked_[cell_begin_[c] + cell_len_[c]++] = i;
+    }
+  const double reach_m = local_->interaction_radius_m() * (1 + 1e-9) + 1e-9;
+  // Marks the unmarked sheep within reach_m + shift[t] of any of the points
+  // q[0..m). The points come in groups that share a grid cell, so that the
+  // cells around a group are visited once, not once per point.
+  const auto mark_near = [&](const Vec3* q, const double* shift, int m) {
+    Vec3 lo = q[0], hi = q[0];
+    double far = 0;
+    for (int t = 0; t < m; ++t) {
+      lo = lo.cwiseMin(q[t]);
+      hi = hi.cwiseMax(q[t]);
+      far = std::max(far, shift[t]);
+    }
+    const Vec3 reach = Vec3::Constant(reach_m + far);
+    lo -= reach;
+    hi += reach;
+    grid.for_each_cell_in_box(lo, hi, [&](int c) {
+      int* list = unmarked_.data() + cell_begin_[c];
+      int& len = cell_len_[c];
+      for (int u = 0; u < len;) {
+        const Vec3& p = pop.p_m[list[u]];
+        bool near = false;
+        if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all())
+          for (int t = 0; t < m && !near; ++t) {
+            const double r = reach_m + shift[t];
+            near = (p - q[t]).squaredNorm() <= r * r;
+          }
+        if (near) {
+          need_[list[u]] = 1;
+          list[u] = list[--len];
+        } else {
+          ++u;
+        }
+      }
+    });
+  };
+  if (nav != nav_ref) {
+    const Vec3 navs[2] = {nav, nav_ref};
+    const double none[2] = {0, 0};
+    mark_near(navs, none, 2);
+  }
+  if (changed_list_.empty()) return;
+  // The changed sheep grouped by the cell of their present position; each
+  // reaches R_s plus its distance from its reference position (which covers
+  // both where it is and where the reference has it).
+  group_.clear();
+  for (int k : changed_list_) group_.push_back({grid.cell_index(pop.p_m[k]), k});
+  std::sort(group_.begin(), group_.end());
+  for (size_t g = 0; g < group_.size();) {
+    size_t e = g;
+    group_p_.clear();
+    group_shift_.clear();
+    for (; e < group_.size() && group_[e].first == group_[g].first; ++e) {
+      const int k = group_[e].second;
+      group_p_.push_back(pop.p_m[k]);
+      group_shift_.push_back((pop.p_m[k] - ref.rollout.sheep(j, k)).norm());
+    }
+    mark_near(group_p_.data(), group_shift_.data(), static_cast<int>(group_p_.size()));
+    g = e;
+  }
+}
+
+// The sheep's accelerations at step j into a_, reusing the reference where
+// the inputs are the same, and keeping this step for later reuse when asked.
+void InternalModel::sheep_accelerations(const SheepPopulation& pop, int j,
+                                        const ReferenceRollout* ref, ReferenceRollout* keep,
+                                        double* min_pair_m) {
+  if (!local_) {
+    sheep_->accelerations(pop, a_.data(), min_pair_m);
+    return;
+  }
+  const int n = pop.n, na = pop.active();
+  if (!ref) {
+    local_->accelerations_of(pop, nullptr, a_.data(), nearest_.data());
+  } else {
+    mark_changed_inputs(pop, j, *ref);
+    const size_t row = static_cast<size_t>(j) * n;
+    local_->accelerations_of(pop, need_.data(), a_.data(), nearest_.data());
+    for (int i = 0; i < na; ++i) {
+      if (!need_[i]) {
+        a_[i] = ref->sheep_a_mps2[row + i];
+        nearest_[i] = ref->nearest_m[row + i];
+      } else if (!changed_[i] && a_[i] != ref->sheep_a_mps2[row + i]) {
+        changed_[i] = 1;  // its state differs from step j + 1 on
+        changed_list_.push_back(i);
+      }
+    }
+  }
+  double m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < na; ++i) m = std::min(m, nearest_[i]);
+  *min_pair_m = m;
+  if (keep) {
+    const size_t row = static_cast<size_t>(j) * n;
+    std::copy(v_.begin(), v_.end(), keep->sheep_v_mps.begin() + row);
+    std::copy(a_.begin(), a_.end(), keep->sheep_a_mps2.begin() + row);
+    std::copy(nearest_.begin(), nearest_.end(), keep->nearest_m.begin() + row);
+    keep->grids[j].build(keep->rollout.sheep_p_m.data() + row, n,
+                         local_->interaction_radius_m());
+  }
+}
+
+void InternalModel::run(const PredictionStart& start, const Candidate& c, Rollout* out,
+                        const ReferenceRollout* ref, ReferenceRollout* keep) {
   const int n = static_cast<int>(start.sheep_p_m.size());
   const int H = cfg_.horizon_steps;
   const double dt = cfg_.dt_pred_s;
@@ -44,18 +191,28 @@ void InternalModel::roll_out(const PredictionStart& start, const Candidate& c, R
   out->nav_sheep_min_m.resize(H + 1);
   out->min_altitude_m.resize(H + 1);
   out->min_sheep_pair_m = std::numeric_limits<double>::infinity();
+  if (keep) {
+    const size_t cells = static_cast<size_t>(H + 1) * n;
+    keep->sheep_v_mps.resize(cells);
+    keep->sheep_a_mps2.resize(cells);
+    keep->nearest_m.resize(cells);
+    keep->grids.resize(H + 1);
+  }
   p_ = start.sheep_p_m;
   v_ = start.sheep_v_mps;
   a_.assign(n, Vec3::Zero());  // coasting sheep keep a = 0
+  nearest_.assign(n, std::numeric_limits<double>::infinity());
+  changed_.assign(n, 0);
+  changed_list_.clear();
   Vec3 nav_p = start.nav_p_m, nav_v = start.nav_v_mps;
 
   for (int j = 0;; ++j) {
     record_step(j, nav_p, p_, out);
-    // The same call the world makes; it also gives the closest sheep pair.
-    // Step j: a model with its own clock restarts its state at j = 0.
+    // The same model the world steps with; it also gives the closest sheep
+    // pair. Step j: a model with its own clock restarts its state at j = 0.
     double min_pair = std::numeric_limits<double>::infinity();
     const SheepPopulation pop{p_.data(), v_.data(), n, &nav_p, start.n_active, nullptr, j};
-    sheep_->accelerations(pop, a_.data(), &min_pair);
+    sheep_accelerations(pop, j, ref, keep, &min_pair);
     out->min_sheep_pair_m = std::min(out->min_sheep_pair_m, min_pair);
     if (j == H) break;
     const Vec3 nav_a = candidate_acceleration(c, j * dt, nav_v, cfg_.nav_limits, dt);

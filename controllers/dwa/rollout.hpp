@@ -7,12 +7,14 @@
 // No Bullet: feasibility is a plain distance check on the predicted states.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agents/sheep_behaviour.hpp"
 #include "agents/sheep_model.hpp"
 #include "controllers/dwa/candidates.hpp"
 #include "core/limits.hpp"
+#include "core/spatial_grid.hpp"
 #include "core/vec.hpp"
 
 namespace skyherd {
@@ -54,18 +56,61 @@ struct Rollout {
   const Vec3& sheep(int step, int i) const { return sheep_p_m[step * n_sheep + i]; }
 };
 
+// One rollout kept whole for the others to reuse (local sheep models only,
+// agents/sheep_behaviour.hpp): per step, besides the Rollout, each sheep's
+// velocity, acceleration and nearest-neighbour distance, and a grid over its
+// positions. A candidate's sheep whose inputs at a step are bit-identical to
+// the reference's get the reference's values for that step: the same numbers
+// the model would compute, without computing them (docs/performance.md).
+struct ReferenceRollout {
+  bool valid = false;
+  Rollout rollout;
+  std::vector<Vec3> sheep_v_mps;    // (H+1) * n, step-major
+  std::vector<Vec3> sheep_a_mps2;   // (H+1) * n; coasting sheep: 0
+  std::vector<double> nearest_m;    // (H+1) * n; coasting sheep: unused
+  std::vector<SpatialGrid> grids;   // H+1, over rollout.sheep_p_m of each step
+  // The grids point into rollout.sheep_p_m: keep a reference where it was
+  // made (the planner owns one) rather than copying it.
+};
+
 class InternalModel {
  public:
   InternalModel(const SheepBehaviour& sheep_model, const RolloutConfig& cfg);
   InternalModel(const InternalModel& o);
   InternalModel(InternalModel&&) = default;
-  // Predicts one candidate into *out (buffers reused between calls).
-  void roll_out(const PredictionStart& start, const Candidate& c, Rollout* out);
+
+  // Predicts one candidate into *out (buffers reused between calls). With a
+  // valid reference from the same start, only the sheep the candidate can
+  // have changed are recomputed; the predictions are the same up to the
+  // order of floating-point sums (tests/test_dwa_planner.cpp).
+  void roll_out(const PredictionStart& start, const Candidate& c, Rollout* out,
+                const ReferenceRollout* ref = nullptr);
+
+  // Rolls c out in full into *ref for other candidates to reuse; leaves it
+  // invalid when the sheep model is not local (reuse then does nothing).
+  void roll_out_reference(const PredictionStart& start, const Candidate& c,
+                          ReferenceRollout* ref);
 
  private:
+  void run(const PredictionStart& start, const Candidate& c, Rollout* out,
+           const ReferenceRollout* ref, ReferenceRollout* keep);
+  void sheep_accelerations(const SheepPopulation& pop, int j, const ReferenceRollout* ref,
+                           ReferenceRollout* keep, double* min_pair_m);
+  void mark_changed_inputs(const SheepPopulation& pop, int j, const ReferenceRollout& ref);
+
   std::unique_ptr<SheepBehaviour> sheep_;  // its own copy: scratch buffers and state per thread
+  LocalSheepBehaviour* local_ = nullptr;   // sheep_, when its model is local
   RolloutConfig cfg_;
   std::vector<Vec3> p_, v_, a_;
+  std::vector<double> nearest_;
+  std::vector<std::uint8_t> need_, changed_;  // per sheep: recompute now; state differs from ref
+  std::vector<int> changed_list_;
+  // Per cell of a reference grid, the active sheep not yet marked:
+  // unmarked_[cell_begin_[c] .. + cell_len_[c]).
+  std::vector<int> unmarked_, cell_begin_, cell_len_;
+  std::vector<std::pair<int, int>> group_;  // (cell, sheep) of the changed sheep
+  std::vector<Vec3> group_p_;
+  std::vector<double> group_shift_;
 };
 
 }  // namespace skyherd

@@ -16,7 +16,7 @@ double SplitCritic::step_cost(const PlanContext& ctx, const Rollout& r, int step
     const double front = to_nav.dot(to_goal);
     if (front <= 0) continue;
     const double d = to_nav.norm(), dg = to_goal.norm();
-    const double b = std::pow(front / (d * dg), p_.kappa_b);
+    const double b = shape_power(front / (d * dg), p_.kappa_b);
     // w: close passes matter; xi: sheep already at the goal no longer matter.
     const double w = std::exp(-(d * d) / (p_.sigma_w_m * p_.sigma_w_m));
     const double xi = std::min(1.0, dg / p_.d_xi_m);
