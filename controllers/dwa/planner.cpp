@@ -12,8 +12,8 @@ Planner::Planner(const DwaParams& prm, const MotionLimits& nav_limits,
                                       cfg.horizon_steps * cfg.dt_pred_s)),
       critics_(make_critics(prm.critics)),
       pool_(prm.threads) {
-  for (int t = 0; t < pool_.size(); ++t) models_.emplace_back(sheep_model, cfg);
-  rollouts_.resize(pool_.size());
+  threads_.reserve(pool_.size());
+  for (int t = 0; t < pool_.size(); ++t) threads_.emplace_back(sheep_model, cfg);
 }
 
 CandidateScore Planner::evaluate(const PlanContext& ctx, const Rollout& r) const {
@@ -42,10 +42,11 @@ Plan Planner::plan(const PlanContext& ctx, const PredictionStart& start) {
   p.scores.resize(n);
   // The zero candidate rolled out once in full; every candidate then
   // recomputes only the sheep it can reach (InternalModel::roll_out).
-  models_[0].roll_out_reference(start, candidates_[zero_index()], &reference_);
+  threads_[0].model.roll_out_reference(start, candidates_[zero_index()], &reference_);
   pool_.run(n, [&](int k, int thread) {
-    models_[thread].roll_out(start, candidates_[k], &rollouts_[thread], &reference_);
-    p.scores[k] = evaluate(ctx, rollouts_[thread]);
+    ThreadState& ts = threads_[thread];
+    ts.model.roll_out(start, candidates_[k], &ts.rollout, &reference_);
+    p.scores[k] = evaluate(ctx, ts.rollout);
   });
   // Least J among the feasible; strict < keeps the lower index on ties.
   int best = -1;
@@ -53,8 +54,8 @@ Plan Planner::plan(const PlanContext& ctx, const PredictionStart& start) {
     if (p.scores[k].feasible && (best < 0 || p.scores[k].J < p.scores[best].J)) best = k;
   p.none_feasible = best < 0;
   p.chosen = p.none_feasible ? brake_index() : best;
-  models_[0].roll_out(start, candidates_[p.chosen], &rollouts_[0], &reference_);
-  p.chosen_path_m = rollouts_[0].nav_p_m;
+  threads_[0].model.roll_out(start, candidates_[p.chosen], &threads_[0].rollout, &reference_);
+  p.chosen_path_m = threads_[0].rollout.nav_p_m;
   return p;
 }
 

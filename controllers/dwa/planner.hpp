@@ -51,8 +51,15 @@ class Planner {
   std::vector<Candidate> candidates_;
   std::vector<std::unique_ptr<Critic>> critics_;
   WorkerPool pool_;
-  std::vector<InternalModel> models_;  // one per thread
-  std::vector<Rollout> rollouts_;      // one per thread
+  // What one thread writes while it rolls out, on cache lines of its own: two
+  // threads writing neighbouring bytes would slow each other down (false
+  // sharing; it cost a third of the 2-thread time at N = 14).
+  struct alignas(64) ThreadState {
+    ThreadState(const SheepBehaviour& m, const RolloutConfig& cfg) : model(m, cfg) {}
+    InternalModel model;
+    Rollout rollout;
+  };
+  std::vector<ThreadState> threads_;  // one per thread
   ReferenceRollout reference_;         // of the zero candidate, per replan
 };
 

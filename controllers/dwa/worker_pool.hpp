@@ -1,7 +1,13 @@
 #pragma once
-// A fixed pool of threads for the candidate rollouts. Tasks are split
-// statically (thread t takes tasks t, t + T, ...), each task writes only its
-// own result slot, so results are the same bits whatever the thread count.
+// A fixed pool of threads for the candidate rollouts. Threads take the next
+// task as they finish one (candidates differ in cost: one that barely moves
+// the flock reuses most of the reference rollout), and each task writes only
+// its own result slot with a thread-private model whose results do not depend
+// on what it ran before, so results are the same bits whatever the thread
+// count and whichever thread ran a task. Between batches a thread spins for
+// a short while before it sleeps: waking a sleeping thread takes long on a
+// virtual machine's idle core, longer than a whole replan at small N.
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -32,9 +38,10 @@ class WorkerPool {
   std::condition_variable start_cv_, done_cv_;
   const std::function<void(int, int)>* fn_ = nullptr;
   int n_tasks_ = 0;
-  long generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<int> next_task_{0};
+  std::atomic<long> generation_{0};  // written under mu_, read spinning without it
+  std::atomic<int> pending_{0};      // helper threads still in the batch
+  bool stop_ = false;                // under mu_
 };
 
 }  // namespace skyherd
