@@ -30,6 +30,8 @@
 
 namespace fs = std::filesystem;
 
+#include "tests/test_support.hpp"
+
 namespace skyherd {
 namespace {
 
@@ -76,18 +78,9 @@ Traj two_agents(const std::vector<Vec3>& p0, const std::vector<Vec3>& p1) {
   return tr;
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("skyherd_audit_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch_path("audit", name); }
+using test::read_text;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 fs::path write_text(const std::string& name, const std::string& text) {
   const fs::path p = scratch(name);

@@ -15,6 +15,8 @@
 
 namespace fs = std::filesystem;
 
+#include "tests/test_support.hpp"
+
 namespace skyherd {
 namespace {
 
@@ -27,11 +29,7 @@ std::string read_file(const fs::path& p) {
   return ss.str();
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("skyherd_e2e_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch_path("e2e", name); }
 
 // Runs the CLI; returns its exit status, stderr in *err.
 int run_cli(const std::string& args, std::string* err) {

@@ -33,32 +33,18 @@
 
 namespace fs = std::filesystem;
 
+#include "tests/test_support.hpp"
+
 namespace skyherd {
 namespace {
 
 const std::string kPaper = std::string(SKYHERD_SOURCE_DIR) + "/scenarios/paper_dispersed.yaml";
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("skyherd_render_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch_path("render", name); }
+using test::read_text;
+using test::shell;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
-// Runs a shell command; stdout in *out; returns the exit status.
-int shell(const std::string& cmd, std::string* out = nullptr) {
-  const fs::path o = scratch("shell_out.txt");
-  const int rc = std::system((cmd + " >" + o.string() + " 2>&1").c_str());
-  if (out) *out = read_text(o);
-  fs::remove(o);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 SceneInfo two_sheep_info() {
   SceneInfo i;

@@ -29,36 +29,22 @@
 
 namespace fs = std::filesystem;
 
+#include "tests/test_support.hpp"
+
 namespace skyherd {
 namespace {
 
 const std::string kPaper = std::string(SKYHERD_SOURCE_DIR) + "/scenarios/paper_dispersed.yaml";
 const std::string kSkyherd = SKYHERD_BINARY;
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("skyherd_rset_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch_path("rset", name); }
+using test::read_text;
+using test::shell;
+using test::contains;
+using test::starts_with;
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
-// Runs a shell command; stdout and stderr in *out; returns the exit status.
-int shell(const std::string& cmd, std::string* out = nullptr) {
-  const fs::path o = scratch("shell_out.txt");
-  const int rc = std::system((cmd + " >" + o.string() + " 2>&1").c_str());
-  if (out) *out = read_text(o);
-  fs::remove(o);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
 
 // A small valid scenario with a render: block. Lines:
 //  1 seed   4 goal     7 placement   10 navigator  13   width

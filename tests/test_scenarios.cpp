@@ -14,6 +14,8 @@
 #include "scenarios/placement.hpp"
 #include "scenarios/scenario_io.hpp"
 
+#include "tests/test_support.hpp"
+
 namespace skyherd {
 namespace {
 
@@ -63,12 +65,8 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
   return "";
 }
 
-bool starts_with(const std::string& s, const std::string& prefix) {
-  return s.compare(0, prefix.size(), prefix) == 0;
-}
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+using test::contains;
+using test::starts_with;
 
 #define EXPECT_ERROR_PREFIX(text_or_msg, prefix)                   \
   do {                                                             \
