@@ -14,6 +14,8 @@ double prediction_dt(const Scenario& s) {
   return s.navigator.dwa.prediction_dt_s > 0 ? s.navigator.dwa.prediction_dt_s : s.dt_s;
 }
 
+}  // namespace
+
 RolloutConfig rollout_config(const Scenario& s) {
   RolloutConfig c;
   c.dt_pred_s = prediction_dt(s);
@@ -23,6 +25,8 @@ RolloutConfig rollout_config(const Scenario& s) {
   c.altitude_floor_m = s.altitude_floor_m;
   return c;
 }
+
+namespace {
 
 // The internal model is the world's sheep model type unless
 // navigator.internal_model names another (a mismatch study), in its

@@ -12,6 +12,10 @@
 
 namespace skyherd {
 
+// The internal model's prediction step, horizon, caps and feasibility limits
+// of a scenario's navigator.dwa block.
+RolloutConfig rollout_config(const Scenario& s);
+
 class DwaNavigator : public Navigator {
  public:
   explicit DwaNavigator(const Scenario& s);

@@ -47,8 +47,7 @@ void SpatialGrid::build(const Vec3* p, int n, double cell_m) {
   cell_start_.assign(n_cells + 1, 0);
   cell_of_.resize(n);
   for (int i = 0; i < n; ++i) {
-    const int c = (cell_coord(p[i].z(), 2) * dims_[1] + cell_coord(p[i].y(), 1)) * dims_[0] +
-                  cell_coord(p[i].x(), 0);
+    const int c = cell_index(p[i]);
     cell_of_[i] = c;
     ++cell_start_[c + 1];
   }

@@ -16,6 +16,7 @@
 #include "agents/sheep_model.hpp"
 #include "controllers/dwa/candidates.hpp"
 #include "controllers/dwa/rollout.hpp"
+#include "controllers/dwa_navigator.hpp"
 #include "core/rng.hpp"
 #include "scenarios/scenario_io.hpp"
 
@@ -23,16 +24,6 @@ namespace skyherd {
 namespace {
 
 const std::string kPaper = std::string(SKYHERD_SOURCE_DIR) + "/scenarios/paper_dispersed.yaml";
-
-RolloutConfig config(const Scenario& s) {
-  RolloutConfig c;
-  c.dt_pred_s = s.dt_s;
-  c.horizon_steps = 33;
-  c.nav_limits = s.navigator.limits;
-  c.r_indiv_m = s.r_indiv_m;
-  c.altitude_floor_m = s.altitude_floor_m;
-  return c;
-}
 
 // Sheep in `clusters` blobs of about 3 m spacing (the model's equilibrium),
 // moving a little, and the navigator `nav_gap_m` outside blob 0, moving.
@@ -55,7 +46,7 @@ PredictionStart layout(int n, int clusters, double nav_gap_m, std::uint64_t seed
 // bit for bit, else to within rounding of the sums' order.
 void expect_reuse_matches_full(const SheepBehaviour& model, const Scenario& s,
                                const PredictionStart& st, bool exact) {
-  const RolloutConfig cfg = config(s);
+  const RolloutConfig cfg = rollout_config(s);
   const std::vector<Candidate> cands = generate_candidates(
       s.navigator.dwa.candidates, s.navigator.limits, cfg.dt_pred_s, cfg.horizon_steps * cfg.dt_pred_s);
   InternalModel full(model, cfg), reuse(model, cfg);
@@ -118,7 +109,7 @@ TEST(DwaReuse, ANonLocalModelIsNotReused) {
   const Scenario s = load_scenario(kPaper, {"navigator.type=dwa"});
   const auto strombom = make_sheep_behaviour(s, SheepModelType::Strombom, s.dt_s,
                                              SheepBehaviourUse::Prediction);
-  InternalModel m(*strombom, config(s));
+  InternalModel m(*strombom, rollout_config(s));
   ReferenceRollout ref;
   m.roll_out_reference(layout(20, 2, 3, 5), Candidate{}, &ref);
   EXPECT_FALSE(ref.valid);

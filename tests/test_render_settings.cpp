@@ -69,47 +69,13 @@ const std::string kWithRender =
 // kWithRender without its render: block.
 std::string without_render() { return kWithRender.substr(0, kWithRender.find("render:\n")); }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
+  return test::replace_first(text, from, to);
 }
-
 std::string load_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    parse_scenario(text, "bad.yaml", overrides);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::scenario_error(text, overrides);
 }
-
-void expect_same_render(const RenderSettings& a, const RenderSettings& b) {
-  EXPECT_EQ(a.camera, b.camera);
-  EXPECT_EQ(a.width, b.width);
-  EXPECT_EQ(a.height, b.height);
-  EXPECT_EQ(a.fps, b.fps);
-  EXPECT_EQ(a.playback, b.playback);
-  EXPECT_EQ(a.fov_deg, b.fov_deg);
-  EXPECT_EQ(a.azimuth_deg, b.azimuth_deg);
-  EXPECT_EQ(a.elevation_deg, b.elevation_deg);
-  EXPECT_EQ(a.fixed_position_m, b.fixed_position_m);
-  EXPECT_EQ(a.fixed_look_at_m, b.fixed_look_at_m);
-  EXPECT_EQ(a.follow_distance_m, b.follow_distance_m);
-  EXPECT_EQ(a.orbit_center_m, b.orbit_center_m);
-  EXPECT_EQ(a.orbit_radius_m, b.orbit_radius_m);
-  EXPECT_EQ(a.orbit_height_m, b.orbit_height_m);
-  EXPECT_EQ(a.orbit_period_s, b.orbit_period_s);
-  EXPECT_EQ(a.trail_s, b.trail_s);
-  EXPECT_EQ(a.halos, b.halos);
-  EXPECT_EQ(a.sensing_halo, b.sensing_halo);
-  EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.drop_lines, b.drop_lines);
-  EXPECT_EQ(a.overlay, b.overlay);
-  EXPECT_EQ(a.grid_m, b.grid_m);
-  EXPECT_EQ(a.min_pixel_radius, b.min_pixel_radius);
-}
+using test::expect_same_render;
 
 // ------------------------------------------------------------ loading
 

@@ -48,21 +48,12 @@ const std::string kBase =
     "  start: [0, 50, 10]\n";
 
 // kBase with the first occurrence of `from` replaced by `to`.
-std::string edit(const std::string& from, const std::string& to, std::string text = kBase) {
-  const size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+std::string edit(const std::string& from, const std::string& to, const std::string& text = kBase) {
+  return test::replace_first(text, from, to);
 }
 
-// The InputError message of parsing text as "bad.yaml", or "" when it loads.
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    parse_scenario(text, "bad.yaml", overrides);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::scenario_error(text, overrides);
 }
 
 using test::contains;
@@ -207,30 +198,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(na.strombom.hold_factor, nb.strombom.hold_factor);
   EXPECT_EQ(na.strombom.tracking_gain_per_s, nb.strombom.tracking_gain_per_s);
   expect_same_dwa(na.dwa, nb.dwa);
-  const RenderSettings &ra = a.render, &rb = b.render;
-  EXPECT_EQ(ra.camera, rb.camera);
-  EXPECT_EQ(ra.width, rb.width);
-  EXPECT_EQ(ra.height, rb.height);
-  EXPECT_EQ(ra.fps, rb.fps);
-  EXPECT_EQ(ra.playback, rb.playback);
-  EXPECT_EQ(ra.fov_deg, rb.fov_deg);
-  EXPECT_EQ(ra.azimuth_deg, rb.azimuth_deg);
-  EXPECT_EQ(ra.elevation_deg, rb.elevation_deg);
-  expect_same_vec(ra.fixed_position_m, rb.fixed_position_m, "render.fixed.position");
-  expect_same_vec(ra.fixed_look_at_m, rb.fixed_look_at_m, "render.fixed.look_at");
-  EXPECT_EQ(ra.follow_distance_m, rb.follow_distance_m);
-  expect_same_vec(ra.orbit_center_m, rb.orbit_center_m, "render.orbit.center");
-  EXPECT_EQ(ra.orbit_radius_m, rb.orbit_radius_m);
-  EXPECT_EQ(ra.orbit_height_m, rb.orbit_height_m);
-  EXPECT_EQ(ra.orbit_period_s, rb.orbit_period_s);
-  EXPECT_EQ(ra.trail_s, rb.trail_s);
-  EXPECT_EQ(ra.halos, rb.halos);
-  EXPECT_EQ(ra.sensing_halo, rb.sensing_halo);
-  EXPECT_EQ(ra.path, rb.path);
-  EXPECT_EQ(ra.drop_lines, rb.drop_lines);
-  EXPECT_EQ(ra.overlay, rb.overlay);
-  EXPECT_EQ(ra.grid_m, rb.grid_m);
-  EXPECT_EQ(ra.min_pixel_radius, rb.min_pixel_radius);
+  test::expect_same_render(a.render, b.render);
   EXPECT_EQ(a.record_every, b.record_every);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Helpers of the tests that write files and drive the skyherd executable:
-// one implementation of each, shared by the test files.
+// Helpers of the tests that write files, parse scenario texts and drive the
+// skyherd executable: one implementation of each, shared by the test files.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +10,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/render_settings.hpp"
+#include "scenarios/scenario_io.hpp"
 
 namespace skyherd::test {
 
@@ -44,6 +50,53 @@ inline bool contains(const std::string& s, const std::string& part) {
 }
 inline bool starts_with(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
+}
+
+// text with the first occurrence of `from` replaced by `to` (a test failure
+// when there is none).
+inline std::string replace_first(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// The InputError message of parsing text as "bad.yaml", or "" when it loads.
+inline std::string scenario_error(const std::string& text,
+                                  const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_scenario(text, "bad.yaml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Every field of two render blocks, exactly.
+inline void expect_same_render(const RenderSettings& a, const RenderSettings& b) {
+  EXPECT_EQ(a.camera, b.camera);
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.fps, b.fps);
+  EXPECT_EQ(a.playback, b.playback);
+  EXPECT_EQ(a.fov_deg, b.fov_deg);
+  EXPECT_EQ(a.azimuth_deg, b.azimuth_deg);
+  EXPECT_EQ(a.elevation_deg, b.elevation_deg);
+  EXPECT_EQ(a.fixed_position_m, b.fixed_position_m);
+  EXPECT_EQ(a.fixed_look_at_m, b.fixed_look_at_m);
+  EXPECT_EQ(a.follow_distance_m, b.follow_distance_m);
+  EXPECT_EQ(a.orbit_center_m, b.orbit_center_m);
+  EXPECT_EQ(a.orbit_radius_m, b.orbit_radius_m);
+  EXPECT_EQ(a.orbit_height_m, b.orbit_height_m);
+  EXPECT_EQ(a.orbit_period_s, b.orbit_period_s);
+  EXPECT_EQ(a.trail_s, b.trail_s);
+  EXPECT_EQ(a.halos, b.halos);
+  EXPECT_EQ(a.sensing_halo, b.sensing_halo);
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.drop_lines, b.drop_lines);
+  EXPECT_EQ(a.overlay, b.overlay);
+  EXPECT_EQ(a.grid_m, b.grid_m);
+  EXPECT_EQ(a.min_pixel_radius, b.min_pixel_radius);
 }
 
 }  // namespace skyherd::test

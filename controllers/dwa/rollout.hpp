@@ -82,7 +82,7 @@ class InternalModel {
   // Predicts one candidate into *out (buffers reused between calls). With a
   // valid reference from the same start, only the sheep the candidate can
   // have changed are recomputed; the predictions are the same up to the
-  // order of floating-point sums (tests/test_dwa_planner.cpp).
+  // order of floating-point sums (tests/test_dwa_reuse.cpp).
   void roll_out(const PredictionStart& start, const Candidate& c, Rollout* out,
                 const ReferenceRollout* ref = nullptr);
 
