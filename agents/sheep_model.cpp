@@ -171,6 +171,160 @@ void SheepModel::add_partners(const SheepPopulation& pop, int i, const int* js, 
   t.near2 = std::min(t.near2, s.near2);
 }
 
+// The squared distances from (xi, yi, zi) to a stretch of points, in the
+// operation order of Eigen's (p_i - p_j).squaredNorm(): (dx dx + dy dy) + dz dz.
+// A loop the compiler vectorises; on a CPU with AVX2, four at a time.
+__attribute__((target_clones("avx2", "default"))) static void squared_distances(
+    double xi, double yi, double zi, const double* x, const double* y, const double* z, int m,
+    double* d2) {
+  for (int k = 0; k < m; ++k) {
+    const double dx = xi - x[k], dy = yi - y[k], dz = zi - z[k];
+    d2[k] = dx * dx + dy * dy + dz * dz;
+  }
+}
+
+__attribute__((target_clones("avx2", "default"))) static void repulsion_weights(
+    const double* d2, int m, double r_safe, double delta, double* w) {
+  for (int k = 0; k < m; ++k) w[k] = repulsion_weight(std::sqrt(d2[k]), r_safe, delta);
+}
+
+// The run of the point of rank ri against the partner ranks in
+// [ranges[2t], ranges[2t+1]), t < m: the same pairs, in the same order, with
+// the same operations as add_partners.
+void SheepModel::add_rank_ranges(int ri, const int* ranges, int m) {
+  const double r2 = sensing_radius_m_ * sensing_radius_m_;
+  const bool want_i = rwant_[ri] != 0;
+  const double xi = rx_[ri], yi = ry_[ri], zi = rz_[ri];
+  int total = 0;
+  for (int t = 0; t < m; ++t) total += ranges[2 * t + 1] - ranges[2 * t];
+  if (static_cast<int>(near_j_.size()) < total) {
+    near_j_.resize(total);
+    near_d2_.resize(total);
+    near_w_.resize(total);
+    d2_.resize(total);
+  }
+  int* nj = near_j_.data();
+  double* nd2 = near_d2_.data();
+  double* d2 = d2_.data();
+  int c = 0;
+  for (int t = 0; t < m; ++t) {
+    const int lo = ranges[2 * t], len = ranges[2 * t + 1] - lo;
+    squared_distances(xi, yi, zi, rx_.data() + lo, ry_.data() + lo, rz_.data() + lo, len, d2);
+    const std::uint8_t* w = rwant_.data() + lo;
+    // Branch-free: within R_s or not is a coin toss for the branch predictor.
+    for (int k = 0; k < len; ++k) {
+      nj[c] = lo + k;
+      nd2[c] = d2[k];
+      c += static_cast<int>((d2[k] <= r2) & (want_i | (w[k] != 0)));
+    }
+  }
+  accumulate(ri, c);
+}
+
+// The sums of the c pairs (ri, near_j_[k]) found by add_rank_ranges.
+void SheepModel::accumulate(int ri, int c) {
+  const int* nj = near_j_.data();
+  const double* nd2 = near_d2_.data();
+  double* nw = near_w_.data();
+  repulsion_weights(nd2, c, r_safe_m_, params_.delta_m, nw);
+  const bool want_i = rwant_[ri] != 0;
+  const Vec3 pi(rx_[ri], ry_[ri], rz_[ri]);
+  const Vec3 vi(rvx_[ri], rvy_[ri], rvz_[ri]);
+  Sums s;  // of i over this run
+  for (int k = 0; k < c; ++k) {
+    const int j = nj[k];
+    const Vec3 pj(rx_[j], ry_[j], rz_[j]);
+    // Coincident centres have no direction to separate along.
+    const Vec3 rep = nd2[k] > 0 ? Vec3((pi - pj) * nw[k]) : Vec3::Zero();
+    if (want_i) {
+      s.p += pj;
+      s.v += Vec3(rvx_[j], rvy_[j], rvz_[j]);
+      s.sep += rep;
+      s.near2 = std::min(s.near2, nd2[k]);
+    }
+    if (rwant_[j]) {
+      Sums& t = rsums_[j];
+      t.p += pi;
+      t.v += vi;
+      t.sep -= rep;
+      ++t.count;
+      t.near2 = std::min(t.near2, nd2[k]);
+    }
+  }
+  if (!want_i || c == 0) return;
+  Sums& t = rsums_[ri];
+  t.p += s.p;
+  t.v += s.v;
+  t.sep += s.sep;
+  t.count += c;
+  t.near2 = std::min(t.near2, s.near2);
+}
+
+void SheepModel::sum_pairs(const SheepPopulation& pop) {
+  const int n = pop.n;
+  for (auto* a : {&rx_, &ry_, &rz_, &rvx_, &rvy_, &rvz_}) a->resize(n);
+  rwant_.resize(n);
+  rank_of_.resize(n);
+  rsums_.resize(n);
+  const int* order = use_grid_ ? grid_.order().data() : nullptr;
+  for (int k = 0; k < n; ++k) {
+    const int i = order ? order[k] : k;
+    rank_of_[i] = k;
+    rx_[k] = pop.p_m[i].x();
+    ry_[k] = pop.p_m[i].y();
+    rz_[k] = pop.p_m[i].z();
+    rvx_[k] = pop.v_mps[i].x();
+    rvy_[k] = pop.v_mps[i].y();
+    rvz_[k] = pop.v_mps[i].z();
+    rwant_[k] = want_[i];
+    if (want_[i]) rsums_[k] = Sums{};
+  }
+  if (use_grid_) {
+    grid_.for_each_rank_partner_ranges(want_.data(), [&](int k, const int* ranges, int m) {
+      add_rank_ranges(k, ranges, m);
+    });
+    return;
+  }
+  // Index order: the wanted sheep's runs reach every later sheep; the
+  // others' only the wanted ones (the other pairs add to nothing).
+  wanted_runs_.clear();
+  for (int k = 0; k < n;) {
+    if (!rwant_[k]) {
+      ++k;
+      continue;
+    }
+    const int lo = k;
+    while (k < n && rwant_[k]) ++k;
+    wanted_runs_.push_back(lo);
+    wanted_runs_.push_back(k);
+  }
+  const int n_runs = static_cast<int>(wanted_runs_.size()) / 2;
+  int first = 0;  // first run after i
+  for (int i = 0; i + 1 < n; ++i) {
+    while (first < n_runs && wanted_runs_[2 * first] <= i) ++first;
+    if (rwant_[i]) {
+      const int r[2] = {i + 1, n};
+      add_rank_ranges(i, r, 1);
+    } else if (first < n_runs) {
+      add_rank_ranges(i, wanted_runs_.data() + 2 * first, n_runs - first);
+    }
+  }
+}
+
+void SheepModel::sum_pairs_reference(const SheepPopulation& pop) {
+  const int n = pop.n;
+  const auto run = [&](int i, const int* js, int m) { add_partners(pop, i, js, m); };
+  if (use_grid_) {
+    grid_.for_each_point_partners(want_.data(), run);
+  } else {
+    if (static_cast<int>(all_.size()) < n) {
+      all_.resize(n);
+      for (int k = 0; k < n; ++k) all_[k] = k;
+    }
+    for (int i = 0; i + 1 < n; ++i) run(i, all_.data() + i + 1, n - i - 1);
+  }
+}
+
 void SheepModel::accelerations_of(const SheepPopulation& pop, const std::uint8_t* need,
                                   Vec3* a_out, double* nearest_m) {
   const int n = pop.n, na = pop.active();
@@ -184,22 +338,14 @@ void SheepModel::accelerations_of(const SheepPopulation& pop, const std::uint8_t
   prepare(pop);
   // Each pair once, in an order fixed by the positions alone, so a sheep's
   // sums do not depend on which other sheep are wanted.
-  const auto run = [&](int i, const int* js, int m) { add_partners(pop, i, js, m); };
-  if (use_grid_) {
-    grid_.for_each_point_partners(want_.data(), run);
-  } else {
-    if (static_cast<int>(all_.size()) < n) {
-      all_.resize(n);
-      for (int k = 0; k < n; ++k) all_[k] = k;
-    }
-    for (int i = 0; i + 1 < n; ++i) run(i, all_.data() + i + 1, n - i - 1);
-  }
+  if (reference_kernel_) sum_pairs_reference(pop);
+  else sum_pairs(pop);
   const double r2 = sensing_radius_m_ * sensing_radius_m_;
   for (int i = 0; i < na; ++i) {
     if (!want_[i]) continue;
     const bool sees_navigator =
         pop.navigator_p_m != nullptr && (*pop.navigator_p_m - pop.p_m[i]).squaredNorm() <= r2;
-    const Sums& u = sums_[i];
+    const Sums& u = reference_kernel_ ? sums_[i] : rsums_[rank_of_[i]];
     SheepTerms t = terms_from_sums(params_, pop.p_m[i], pop.v_mps[i], u.p, u.v, u.sep, u.count);
     t.esc = evasion(params_, r_safe_m_, pop, i, sees_navigator);
     a_out[i] = finish(pop, i, t);

@@ -86,6 +86,11 @@ class SheepModel : public LocalSheepBehaviour {
   void accelerations_of(const SheepPopulation& pop, const std::uint8_t* need, Vec3* a_out,
                         double* nearest_m) override;
 
+  // Sums with the scalar kernel kept as the reference (pairs gathered per
+  // sheep by index, positions read from pop): the same bits as the default
+  // kernel, which the tests check; slower.
+  void set_reference_kernel(bool on) { reference_kernel_ = on; }
+
   const SheepModelParams& params() const { return params_; }
   const MotionLimits& limits() const { return limits_; }
   bool alignment() const { return alignment_; }
@@ -97,6 +102,11 @@ class SheepModel : public LocalSheepBehaviour {
   double r_safe_m_;
   double sensing_radius_m_;
   void add_partners(const SheepPopulation& pop, int i, const int* js, int m);
+  void sum_pairs_reference(const SheepPopulation& pop);
+  // The default kernel: pairs by rank over a structure of arrays.
+  void sum_pairs(const SheepPopulation& pop);
+  void add_rank_ranges(int ri, const int* ranges, int m);
+  void accumulate(int ri, int c);
   Vec3 finish(const SheepPopulation& pop, int i, const SheepTerms& t) const;
 
   bool use_grid_ = false;
@@ -118,6 +128,16 @@ class SheepModel : public LocalSheepBehaviour {
   // divisions of a run go two at a time (SSE2) and overlap.
   std::vector<int> near_j_;
   std::vector<double> near_d2_, near_w_;
+  bool reference_kernel_ = false;
+  // The default kernel's copy of the population by rank (the grid's order,
+  // or the index on the direct path): one run of partners is then a few
+  // contiguous stretches of these arrays, which vectorise.
+  std::vector<double> rx_, ry_, rz_, rvx_, rvy_, rvz_;
+  std::vector<std::uint8_t> rwant_;
+  std::vector<int> rank_of_;   // per sheep
+  std::vector<Sums> rsums_;    // by rank
+  std::vector<double> d2_;     // scratch: one stretch's squared distances
+  std::vector<int> wanted_runs_;  // direct path: runs [lo, hi) of wanted ranks
 };
 
 }  // namespace skyherd

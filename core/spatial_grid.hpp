@@ -5,6 +5,7 @@
 // cheaper to rebuild than a tree, it stays free of Bullet (agents/ must not
 // depend on the engine), and its visiting order is fixed by cell and index so
 // sums over neighbours give the same bits on every run.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,17 @@ class SpatialGrid {
   // it are reproducible.
   template <class F>
   void for_each_point_partners(const std::uint8_t* flag, F&& f) const;
+
+  // The same pairs in the same order as for_each_point_partners, by rank
+  // (a point's position in order(), so the partners of a cell lie in a few
+  // contiguous runs of ranks): calls f(k, ranges, m) for the point of rank
+  // k, its partner ranks being the half-open ranges [ranges[2t],
+  // ranges[2t+1]) for t < m, in increasing order. With flag (per point, not
+  // per rank) not null, cell pairs without a flagged point are left out.
+  template <class F>
+  void for_each_rank_partner_ranges(const std::uint8_t* flag, F&& f) const;
+  // Points sorted by cell, then index: order()[k] is the point of rank k.
+  const std::vector<int>& order() const { return order_; }
 
   int size() const { return n_; }
   double cell_m() const { return cell_; }
@@ -135,6 +147,72 @@ void SpatialGrid::for_each_point_partners(const std::uint8_t* flag, F&& f) const
         for (int k = 0; k < b1 - b0; ++k) {
           const int skip = own ? k + 1 : 0;
           f(order_[b0 + k], partners_.data() + skip, len - skip);
+        }
+      }
+}
+
+template <class F>
+void SpatialGrid::for_each_rank_partner_ranges(const std::uint8_t* flag, F&& f) const {
+  if (n_ < 2) return;
+  const int n_cells = dims_[0] * dims_[1] * dims_[2];
+  cell_flag_.assign(n_cells, flag ? 0 : 1);
+  if (flag)
+    for (int i = 0; i < n_; ++i)
+      if (flag[i]) cell_flag_[cell_of_[i]] = 1;
+  const int nx = dims_[0], ny = dims_[1], nz = dims_[2];
+  // The half stencil of for_each_point_partners, whose offsets run in
+  // increasing cell index: the cell's successor in x, then four rows of
+  // three cells, (y+1, z), (y-1, z+1), (y, z+1), (y+1, z+1). A row's cells
+  // are consecutive cells, so their points are consecutive ranks.
+  static constexpr int kRows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};  // (dy, dz)
+  int ranges[2 * 15];
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const int c = (z * ny + y) * nx + x;
+        const int b0 = cell_start_[c], b1 = cell_start_[c + 1];
+        if (b0 == b1) continue;
+        const bool own = cell_flag_[c] != 0;
+        const int x0 = x > 0 ? x - 1 : 0, x1 = x + 1 < nx ? x + 1 : x;
+        // ranges[0..1]: the own cell from the point's successor on, with its
+        // x successor (own cells only); then the rest.
+        int m = 1;
+        const int own_end = cell_start_[c + (x1 - x) + 1];
+        if (!own && x1 > x && cell_flag_[c + 1] && cell_start_[c + 1] < cell_start_[c + 2]) {
+          ranges[2 * m] = cell_start_[c + 1];
+          ranges[2 * m + 1] = cell_start_[c + 2];
+          ++m;
+        }
+        for (const auto& r : kRows) {
+          const int yy = y + r[0], zz = z + r[1];
+          if (yy < 0 || yy >= ny || zz >= nz) continue;
+          const int row = (zz * ny + yy) * nx;
+          if (own) {
+            const int lo = cell_start_[row + x0], hi = cell_start_[row + x1 + 1];
+            if (lo < hi) {
+              ranges[2 * m] = lo;
+              ranges[2 * m + 1] = hi;
+              ++m;
+            }
+          } else {
+            // Only the flagged cells: the others' pairs are all unflagged.
+            for (int xx = x0; xx <= x1; ++xx) {
+              const int c2 = row + xx;
+              if (!cell_flag_[c2] || cell_start_[c2] == cell_start_[c2 + 1]) continue;
+              ranges[2 * m] = cell_start_[c2];
+              ranges[2 * m + 1] = cell_start_[c2 + 1];
+              ++m;
+            }
+          }
+        }
+        if (own) {
+          ranges[1] = own_end;
+          for (int k = b0; k < b1; ++k) {
+            ranges[0] = k + 1;
+            f(k, static_cast<const int*>(ranges), m);
+          }
+        } else if (m > 1) {
+          for (int k = b0; k < b1; ++k) f(k, static_cast<const int*>(ranges + 2), m - 1);
         }
       }
 }
