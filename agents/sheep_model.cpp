@@ -11,6 +11,9 @@ namespace skyherd {
 namespace {
 // Below this many sheep a direct scan beats building the grid.
 constexpr int kGridThreshold = 48;
+// Up to this many sheep (the direct path) each wanted sheep sums its own
+// pairs (SheepModel::sum_one_sheep).
+constexpr int kPerSheepMax = kGridThreshold;
 }  // namespace
 
 double smoothed_inflated_distance(double d_m, double r_safe_m, double delta_m) {
@@ -218,46 +221,185 @@ void SheepModel::add_rank_ranges(int ri, const int* ranges, int m) {
       c += static_cast<int>((d2[k] <= r2) & (want_i | (w[k] != 0)));
     }
   }
-  accumulate(ri, c);
+  if (c > 0) accumulate(ri, c);
 }
+
+namespace {
+
+// One sheep's sums as plain doubles, in registers while a run is summed;
+// every operation is the one the Vec3 code does, component by component.
+struct Acc {
+  double px = 0, py = 0, pz = 0, vx = 0, vy = 0, vz = 0, sx = 0, sy = 0, sz = 0;
+  double near2 = std::numeric_limits<double>::infinity();
+};
+
+// The repulsion of a pair along (dx, dy, dz) with weight w; zero for
+// coincident centres (d2 = 0), which have no direction to separate along.
+inline void pair_repulsion(double d2, double w, double dx, double dy, double dz, double* rx,
+                           double* ry, double* rz) {
+  const bool apart = d2 > 0;
+  *rx = apart ? dx * w : 0.0;
+  *ry = apart ? dy * w : 0.0;
+  *rz = apart ? dz * w : 0.0;
+}
+
+}  // namespace
 
 // The sums of the c pairs (ri, near_j_[k]) found by add_rank_ranges.
 void SheepModel::accumulate(int ri, int c) {
-  const int* nj = near_j_.data();
-  const double* nd2 = near_d2_.data();
-  double* nw = near_w_.data();
+  const int* __restrict nj = near_j_.data();
+  const double* __restrict nd2 = near_d2_.data();
+  double* __restrict nw = near_w_.data();
   repulsion_weights(nd2, c, r_safe_m_, params_.delta_m, nw);
-  const bool want_i = rwant_[ri] != 0;
-  const Vec3 pi(rx_[ri], ry_[ri], rz_[ri]);
-  const Vec3 vi(rvx_[ri], rvy_[ri], rvz_[ri]);
-  Sums s;  // of i over this run
+  const double* __restrict x = rx_.data();
+  const double* __restrict y = ry_.data();
+  const double* __restrict z = rz_.data();
+  const double* __restrict vx = rvx_.data();
+  const double* __restrict vy = rvy_.data();
+  const double* __restrict vz = rvz_.data();
+  const std::uint8_t* __restrict want = rwant_.data();
+  Sums* __restrict sums = rsums_.data();
+  const bool want_i = want[ri] != 0;
+  const double pix = x[ri], piy = y[ri], piz = z[ri];
+  const double vix = vx[ri], viy = vy[ri], viz = vz[ri];
+  Acc s;  // of i over this run
   for (int k = 0; k < c; ++k) {
     const int j = nj[k];
-    const Vec3 pj(rx_[j], ry_[j], rz_[j]);
-    // Coincident centres have no direction to separate along.
-    const Vec3 rep = nd2[k] > 0 ? Vec3((pi - pj) * nw[k]) : Vec3::Zero();
+    double rx, ry, rz;
+    pair_repulsion(nd2[k], nw[k], pix - x[j], piy - y[j], piz - z[j], &rx, &ry, &rz);
     if (want_i) {
-      s.p += pj;
-      s.v += Vec3(rvx_[j], rvy_[j], rvz_[j]);
-      s.sep += rep;
+      s.px += x[j];
+      s.py += y[j];
+      s.pz += z[j];
+      s.vx += vx[j];
+      s.vy += vy[j];
+      s.vz += vz[j];
+      s.sx += rx;
+      s.sy += ry;
+      s.sz += rz;
       s.near2 = std::min(s.near2, nd2[k]);
     }
-    if (rwant_[j]) {
-      Sums& t = rsums_[j];
-      t.p += pi;
-      t.v += vi;
-      t.sep -= rep;
+    if (want[j]) {
+      Sums& t = sums[j];
+      double* tp = t.p.data();
+      double* tv = t.v.data();
+      double* ts = t.sep.data();
+      tp[0] += pix;
+      tp[1] += piy;
+      tp[2] += piz;
+      tv[0] += vix;
+      tv[1] += viy;
+      tv[2] += viz;
+      ts[0] -= rx;
+      ts[1] -= ry;
+      ts[2] -= rz;
       ++t.count;
       t.near2 = std::min(t.near2, nd2[k]);
     }
   }
   if (!want_i || c == 0) return;
-  Sums& t = rsums_[ri];
-  t.p += s.p;
-  t.v += s.v;
-  t.sep += s.sep;
+  Sums& t = sums[ri];
+  t.p += Vec3(s.px, s.py, s.pz);
+  t.v += Vec3(s.vx, s.vy, s.vz);
+  t.sep += Vec3(s.sx, s.sy, s.sz);
   t.count += c;
   t.near2 = std::min(t.near2, s.near2);
+}
+
+// The sums of the wanted sheep i on the direct path (ranks are indices),
+// computed for i alone: what add_partners would have given it, in its order.
+// The runs of the sheep before i each add their pair with i to i's sums one
+// at a time (as the partner side, its repulsion seen from the other sheep);
+// then i's own run over the sheep after it is summed apart and added.
+// A pair of two wanted sheep is computed twice, which at this size costs
+// less than passing the partner's side through memory.
+void SheepModel::sum_one_sheep(int i, int n) {
+  const double r2 = sensing_radius_m_ * sensing_radius_m_;
+  if (static_cast<int>(near_j_.size()) < n) {
+    near_j_.resize(n);
+    near_d2_.resize(n);
+    near_w_.resize(n);
+    d2_.resize(n);
+  }
+  int* nj = near_j_.data();
+  double* nd2 = near_d2_.data();
+  double* nw = near_w_.data();
+  double* d2 = d2_.data();
+  squared_distances(rx_[i], ry_[i], rz_[i], rx_.data(), ry_.data(), rz_.data(), n, d2);
+  // Hits before i, then hits after i.
+  int c = 0;
+  for (int k = 0; k < i; ++k) {
+    nj[c] = k;
+    nd2[c] = d2[k];
+    c += static_cast<int>(d2[k] <= r2);
+  }
+  const int c_before = c;
+  for (int k = i + 1; k < n; ++k) {
+    nj[c] = k;
+    nd2[c] = d2[k];
+    c += static_cast<int>(d2[k] <= r2);
+  }
+  repulsion_weights(nd2, c, r_safe_m_, params_.delta_m, nw);
+  const double* __restrict x = rx_.data();
+  const double* __restrict y = ry_.data();
+  const double* __restrict z = rz_.data();
+  const double* __restrict vx = rvx_.data();
+  const double* __restrict vy = rvy_.data();
+  const double* __restrict vz = rvz_.data();
+  const double pix = x[i], piy = y[i], piz = z[i];
+  // The partner side of the earlier runs: added to i's sums one at a time.
+  Acc t;
+  for (int k = 0; k < c_before; ++k) {
+    const int j = nj[k];
+    double rx, ry, rz;
+    pair_repulsion(nd2[k], nw[k], x[j] - pix, y[j] - piy, z[j] - piz, &rx, &ry, &rz);
+    t.px += x[j];
+    t.py += y[j];
+    t.pz += z[j];
+    t.vx += vx[j];
+    t.vy += vy[j];
+    t.vz += vz[j];
+    t.sx -= rx;
+    t.sy -= ry;
+    t.sz -= rz;
+    t.near2 = std::min(t.near2, nd2[k]);
+  }
+  Sums& out = rsums_[i];
+  out.count = c_before;
+  if (c > c_before) {
+    // i's own run, summed apart and then added.
+    Acc s;
+    for (int k = c_before; k < c; ++k) {
+      const int j = nj[k];
+      double rx, ry, rz;
+      pair_repulsion(nd2[k], nw[k], pix - x[j], piy - y[j], piz - z[j], &rx, &ry, &rz);
+      s.px += x[j];
+      s.py += y[j];
+      s.pz += z[j];
+      s.vx += vx[j];
+      s.vy += vy[j];
+      s.vz += vz[j];
+      s.sx += rx;
+      s.sy += ry;
+      s.sz += rz;
+      s.near2 = std::min(s.near2, nd2[k]);
+    }
+    t.px += s.px;
+    t.py += s.py;
+    t.pz += s.pz;
+    t.vx += s.vx;
+    t.vy += s.vy;
+    t.vz += s.vz;
+    t.sx += s.sx;
+    t.sy += s.sy;
+    t.sz += s.sz;
+    t.near2 = std::min(t.near2, s.near2);
+    out.count += c - c_before;
+  }
+  out.p = Vec3(t.px, t.py, t.pz);
+  out.v = Vec3(t.vx, t.vy, t.vz);
+  out.sep = Vec3(t.sx, t.sy, t.sz);
+  out.near2 = t.near2;
 }
 
 void SheepModel::sum_pairs(const SheepPopulation& pop) {
@@ -283,6 +425,11 @@ void SheepModel::sum_pairs(const SheepPopulation& pop) {
     grid_.for_each_rank_partner_ranges(want_.data(), [&](int k, const int* ranges, int m) {
       add_rank_ranges(k, ranges, m);
     });
+    return;
+  }
+  if (n <= kPerSheepMax) {
+    for (int i = 0; i < n; ++i)
+      if (rwant_[i]) sum_one_sheep(i, n);
     return;
   }
   // Index order: the wanted sheep's runs reach every later sheep; the

@@ -107,6 +107,7 @@ class SheepModel : public LocalSheepBehaviour {
   void sum_pairs(const SheepPopulation& pop);
   void add_rank_ranges(int ri, const int* ranges, int m);
   void accumulate(int ri, int c);
+  void sum_one_sheep(int i, int n);
   Vec3 finish(const SheepPopulation& pop, int i, const SheepTerms& t) const;
 
   bool use_grid_ = false;

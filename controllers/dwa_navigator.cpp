@@ -156,12 +156,15 @@ void DwaNavigator::replan(const NavigatorObservation& obs) {
   std::vector<int> order;
   const PredictionStart start = prediction_start(obs, &order);
   const PlanContext ctx = plan_context(obs, sel, start, order);
-  auto plan = std::make_shared<Plan>(planner_.plan(ctx, start));
+  // Every candidate's full score only where it is written out.
+  const bool explain_now =
+      !explained_ && prm_.explain_at_s >= 0 && obs.t_s >= prm_.explain_at_s - 0.5 * dt_s_;
+  auto plan = std::make_shared<Plan>(
+      planner_.plan(ctx, start, explain_now ? PlanScope::AllScores : PlanScope::ChoiceOnly));
   current_ = planner_.candidates()[plan->chosen];
   status_.predicted_path_m = plan->chosen_path_m;
   if (plan->none_feasible) ++status_.infeasible_replans;
-  if (!explained_ && prm_.explain_at_s >= 0 && obs.t_s >= prm_.explain_at_s - 0.5 * dt_s_)
-    explain(obs, plan);
+  if (explain_now) explain(obs, plan);
 }
 
 void DwaNavigator::explain(const NavigatorObservation& obs, std::shared_ptr<const Plan> plan) {

@@ -33,12 +33,19 @@ struct Plan {
   std::vector<Vec3> chosen_path_m;     // navigator positions of the chosen rollout
 };
 
+// What a replan must give: every candidate's complete score (explain dumps,
+// tests), or only the choice (then an infeasible candidate's rollout stops at
+// the step that shows it, and its score has feasible = false, J = +inf and
+// nothing else meaningful). The choice and every feasible score are the same.
+enum class PlanScope { AllScores, ChoiceOnly };
+
 class Planner {
  public:
   Planner(const DwaParams& prm, const MotionLimits& nav_limits, const SheepBehaviour& sheep_model,
           const RolloutConfig& cfg);
 
-  Plan plan(const PlanContext& ctx, const PredictionStart& start);
+  Plan plan(const PlanContext& ctx, const PredictionStart& start,
+            PlanScope scope = PlanScope::AllScores);
 
   const std::vector<Candidate>& candidates() const { return candidates_; }
   const std::vector<std::unique_ptr<Critic>>& critics() const { return critics_; }
@@ -46,7 +53,7 @@ class Planner {
   int brake_index() const { return 1; }  // and the brake second
 
  private:
-  CandidateScore evaluate(const PlanContext& ctx, const Rollout& r) const;
+  CandidateScore evaluate(const PlanContext& ctx, const Rollout& r, PlanScope scope) const;
 
   std::vector<Candidate> candidates_;
   std::vector<std::unique_ptr<Critic>> critics_;
@@ -61,6 +68,10 @@ class Planner {
   };
   std::vector<ThreadState> threads_;  // one per thread
   ReferenceRollout reference_;         // of the zero candidate, per replan
+  RolloutConfig cfg_;
+  std::vector<NavigatorPath> paths_;   // per candidate, per replan
+  std::vector<int> first_same_;        // per candidate: lowest index with the same path
+  std::vector<int> distinct_;          // candidates whose path no lower index has
 };
 
 }  // namespace skyherd

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/integrator.hpp"
@@ -9,6 +10,10 @@
 namespace skyherd {
 
 namespace {
+
+// Up to this many predicted sheep the changed inputs are found by a direct
+// scan rather than per grid cell.
+constexpr int kDirectMarkMax = 48;
 
 void record_step(int j, const Vec3& nav_p, const std::vector<Vec3>& p, Rollout* out) {
   const int n = out->n_sheep;
@@ -26,6 +31,29 @@ void record_step(int j, const Vec3& nav_p, const std::vector<Vec3>& p, Rollout* 
 
 }  // namespace
 
+void navigator_path(const PredictionStart& start, const Candidate& c, const RolloutConfig& cfg,
+                    NavigatorPath* out) {
+  const int H = cfg.horizon_steps;
+  const double dt = cfg.dt_pred_s;
+  out->p_m.resize(H + 1);
+  out->a_mps2.resize(H);
+  Vec3 p = start.nav_p_m, v = start.nav_v_mps;
+  out->p_m[0] = p;
+  for (int j = 0; j < H; ++j) {
+    const Vec3 a = candidate_acceleration(c, j * dt, v, cfg.nav_limits, dt);
+    out->a_mps2[j] = a;
+    euler_step(&p, &v, a, dt);
+    out->p_m[j + 1] = p;
+  }
+  out->v_end_mps = v;
+}
+
+bool same_path(const NavigatorPath& a, const NavigatorPath& b) {
+  // Bits, not values: +0 and -0 can step to different bits.
+  return a.a_mps2.size() == b.a_mps2.size() &&
+         std::memcmp(a.a_mps2.data(), b.a_mps2.data(), a.a_mps2.size() * sizeof(Vec3)) == 0;
+}
+
 InternalModel::InternalModel(const SheepBehaviour& sheep_model, const RolloutConfig& cfg)
     : sheep_(sheep_model.clone()),
       local_(dynamic_cast<LocalSheepBehaviour*>(sheep_.get())),
@@ -38,13 +66,20 @@ InternalModel::InternalModel(const InternalModel& o)
 
 void InternalModel::roll_out(const PredictionStart& start, const Candidate& c, Rollout* out,
                              const ReferenceRollout* ref) {
-  run(start, c, out, ref && ref->valid && local_ ? ref : nullptr, nullptr);
+  navigator_path(start, c, cfg_, &nav_);
+  roll_out(start, nav_, out, ref, false);
+}
+
+void InternalModel::roll_out(const PredictionStart& start, const NavigatorPath& nav, Rollout* out,
+                             const ReferenceRollout* ref, bool stop_if_infeasible) {
+  run(start, nav, out, ref && ref->valid && local_ ? ref : nullptr, nullptr, stop_if_infeasible);
 }
 
 void InternalModel::roll_out_reference(const PredictionStart& start, const Candidate& c,
                                        ReferenceRollout* ref) {
   ref->valid = false;
-  run(start, c, &ref->rollout, nullptr, local_ ? ref : nullptr);
+  navigator_path(start, c, cfg_, &nav_);
+  run(start, nav_, &ref->rollout, nullptr, local_ ? ref : nullptr, false);
   ref->valid = local_ != nullptr;
 }
 
@@ -62,6 +97,11 @@ void InternalModel::mark_changed_inputs(const SheepPopulation& pop, int j,
   const Vec3& nav = *pop.navigator_p_m;
   const Vec3& nav_ref = ref.rollout.nav_p_m[j];
   if (nav == nav_ref && changed_list_.empty()) return;
+  const double reach_m = local_->interaction_radius_m() * (1 + 1e-9) + 1e-9;
+  if (na <= kDirectMarkMax) {
+    mark_changed_inputs_direct(pop, j, ref, reach_m);
+    return;
+  }
   // The sheep still unmarked, listed per cell of the reference grid (whose
   // positions are those of every sheep whose state has not changed); a
   // query only looks at those, so once a flock has changed it costs little.
@@ -78,7 +118,6 @@ void InternalModel::mark_changed_inputs(const SheepPopulation& pop, int j,
       const int c = grid.cell_of(i);
       unmarked_[cell_begin_[c] + cell_len_[c]++] = i;
     }
-  const double reach_m = local_->interaction_radius_m() * (1 + 1e-9) + 1e-9;
   // Marks the unmarked sheep within reach_m + shift[t] of any of the points
   // q[0..m). The points come in groups that share a grid cell, so that the
   // cells around a group are visited once, not once per point.
@@ -139,6 +178,52 @@ void InternalModel::mark_changed_inputs(const SheepPopulation& pop, int j,
   }
 }
 
+// mark_changed_inputs for a few sheep: each unmarked sheep against the
+// navigators and every changed sheep, without the per-cell lists (whose
+// set-up costs more than the scan at this size). The same sheep are marked.
+void InternalModel::mark_changed_inputs_direct(const SheepPopulation& pop, int j,
+                                               const ReferenceRollout& ref, double reach_m) {
+  const int na = pop.active();
+  const Vec3& nav = *pop.navigator_p_m;
+  const Vec3& nav_ref = ref.rollout.nav_p_m[j];
+  const bool nav_moved = nav != nav_ref;
+  const double reach2 = reach_m * reach_m;
+  // Each changed sheep reaches R_s plus its distance from its reference
+  // position (which covers both where it is and where the reference has it).
+  group_p_.clear();
+  group_shift_.clear();
+  for (int k : changed_list_) {
+    group_p_.push_back(pop.p_m[k]);
+    group_shift_.push_back(reach_m + (pop.p_m[k] - ref.rollout.sheep(j, k)).norm());
+  }
+  const int m = static_cast<int>(group_p_.size());
+  // A box around every point that can mark: a sheep outside it is not near.
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  double far = reach_m;
+  if (nav_moved) {
+    lo = nav.cwiseMin(nav_ref);
+    hi = nav.cwiseMax(nav_ref);
+  }
+  for (int t = 0; t < m; ++t) {
+    lo = lo.cwiseMin(group_p_[t]);
+    hi = hi.cwiseMax(group_p_[t]);
+    far = std::max(far, group_shift_[t]);
+  }
+  lo.array() -= far;
+  hi.array() += far;
+  for (int i = 0; i < na; ++i) {
+    if (need_[i]) continue;
+    const Vec3& p = pop.p_m[i];
+    if (!((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all())) continue;
+    bool near = nav_moved && ((p - nav).squaredNorm() <= reach2 || (p - nav_ref).squaredNorm() <= reach2);
+    for (int t = 0; t < m && !near; ++t) {
+      const double r = group_shift_[t];
+      near = (p - group_p_[t]).squaredNorm() <= r * r;
+    }
+    need_[i] = near;
+  }
+}
+
 // The sheep's accelerations at step j into a_, reusing the reference where
 // the inputs are the same, and keeping this step for later reuse when asked.
 void InternalModel::sheep_accelerations(const SheepPopulation& pop, int j,
@@ -178,19 +263,23 @@ void InternalModel::sheep_accelerations(const SheepPopulation& pop, int j,
   }
 }
 
-void InternalModel::run(const PredictionStart& start, const Candidate& c, Rollout* out,
-                        const ReferenceRollout* ref, ReferenceRollout* keep) {
+void InternalModel::run(const PredictionStart& start, const NavigatorPath& nav, Rollout* out,
+                        const ReferenceRollout* ref, ReferenceRollout* keep,
+                        bool stop_if_infeasible) {
   const int n = static_cast<int>(start.sheep_p_m.size());
   const int H = cfg_.horizon_steps;
   const double dt = cfg_.dt_pred_s;
   out->n_sheep = n;
   out->n_steps = H;
-  out->nav_p_m.resize(H + 1);
-  out->nav_a_mps2.resize(H);
+  out->nav_p_m = nav.p_m;
+  out->nav_a_mps2 = nav.a_mps2;
+  out->nav_v_end_mps = nav.v_end_mps;
   out->sheep_p_m.resize(static_cast<size_t>(H + 1) * n);
   out->nav_sheep_min_m.resize(H + 1);
   out->min_altitude_m.resize(H + 1);
   out->min_sheep_pair_m = std::numeric_limits<double>::infinity();
+  out->feasible = true;
+  out->infeasible_reason.clear();
   if (keep) {
     const size_t cells = static_cast<size_t>(H + 1) * n;
     keep->sheep_v_mps.resize(cells);
@@ -204,46 +293,38 @@ void InternalModel::run(const PredictionStart& start, const Candidate& c, Rollou
   nearest_.assign(n, std::numeric_limits<double>::infinity());
   changed_.assign(n, 0);
   changed_list_.clear();
-  Vec3 nav_p = start.nav_p_m, nav_v = start.nav_v_mps;
+  // Infeasible: any two agents closer than 2 r_indiv, or anything below the
+  // hard floor, at a predicted step (step 0 is the present, common to all).
+  const double contact = 2.0 * cfg_.r_indiv_m;
+  const auto stop = [&](const char* reason) {
+    out->feasible = false;
+    out->infeasible_reason = reason;
+  };
 
   for (int j = 0;; ++j) {
+    Vec3 nav_p = nav.p_m[j];
     record_step(j, nav_p, p_, out);
+    if (stop_if_infeasible && j > 0) {
+      if (out->nav_sheep_min_m[j] < contact) return stop("collision");
+      if (out->min_altitude_m[j] < cfg_.altitude_floor_m) return stop("altitude");
+    }
     // The same model the world steps with; it also gives the closest sheep
     // pair. Step j: a model with its own clock restarts its state at j = 0.
     double min_pair = std::numeric_limits<double>::infinity();
     const SheepPopulation pop{p_.data(), v_.data(), n, &nav_p, start.n_active, nullptr, j};
     sheep_accelerations(pop, j, ref, keep, &min_pair);
     out->min_sheep_pair_m = std::min(out->min_sheep_pair_m, min_pair);
+    if (stop_if_infeasible && out->min_sheep_pair_m < contact) return stop("collision");
     if (j == H) break;
-    const Vec3 nav_a = candidate_acceleration(c, j * dt, nav_v, cfg_.nav_limits, dt);
-    out->nav_a_mps2[j] = nav_a;
-    euler_step(&nav_p, &nav_v, nav_a, dt);
     for (int i = 0; i < n; ++i) euler_step(&p_[i], &v_[i], a_[i], dt);
   }
-  out->nav_v_end_mps = nav_v;
   out->sheep_v_end_mps = v_;
 
-  // Infeasible: any two agents closer than 2 r_indiv, or anything below the
-  // hard floor, at a predicted step (step 0 is the present, common to all).
-  const double contact = 2.0 * cfg_.r_indiv_m;
-  out->feasible = true;
-  out->infeasible_reason.clear();
   for (int j = 1; j <= H; ++j) {
-    if (out->nav_sheep_min_m[j] < contact) {
-      out->feasible = false;
-      out->infeasible_reason = "collision";
-      return;
-    }
-    if (out->min_altitude_m[j] < cfg_.altitude_floor_m) {
-      out->feasible = false;
-      out->infeasible_reason = "altitude";
-      return;
-    }
+    if (out->nav_sheep_min_m[j] < contact) return stop("collision");
+    if (out->min_altitude_m[j] < cfg_.altitude_floor_m) return stop("altitude");
   }
-  if (out->min_sheep_pair_m < contact) {
-    out->feasible = false;
-    out->infeasible_reason = "collision";
-  }
+  if (out->min_sheep_pair_m < contact) stop("collision");
 }
 
 }  // namespace skyherd

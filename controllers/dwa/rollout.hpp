@@ -56,6 +56,22 @@ struct Rollout {
   const Vec3& sheep(int step, int i) const { return sheep_p_m[step * n_sheep + i]; }
 };
 
+// The navigator's part of a rollout: it follows the candidate's schedule
+// whatever the sheep do, so it is known before any sheep is predicted.
+struct NavigatorPath {
+  std::vector<Vec3> p_m;     // H+1
+  std::vector<Vec3> a_mps2;  // H: the schedule as executed (within the caps)
+  Vec3 v_end_mps = Vec3::Zero();
+};
+
+// The navigator's path of candidate c from the start, with the operations a
+// rollout uses (so the same bits).
+void navigator_path(const PredictionStart& start, const Candidate& c, const RolloutConfig& cfg,
+                    NavigatorPath* out);
+
+// Two paths that are the same bits give the same rollout.
+bool same_path(const NavigatorPath& a, const NavigatorPath& b);
+
 // One rollout kept whole for the others to reuse (local sheep models only,
 // agents/sheep_behaviour.hpp): per step, besides the Rollout, each sheep's
 // velocity, acceleration and nearest-neighbour distance, and a grid over its
@@ -85,6 +101,12 @@ class InternalModel {
   // order of floating-point sums (tests/test_dwa_reuse.cpp).
   void roll_out(const PredictionStart& start, const Candidate& c, Rollout* out,
                 const ReferenceRollout* ref = nullptr);
+  // The same from the candidate's navigator path. With stop_if_infeasible,
+  // an infeasible rollout stops at the step that shows it: feasible is then
+  // false and the rest of *out is not meaningful (the reason may be another
+  // than a whole rollout's first one).
+  void roll_out(const PredictionStart& start, const NavigatorPath& nav, Rollout* out,
+                const ReferenceRollout* ref, bool stop_if_infeasible);
 
   // Rolls c out in full into *ref for other candidates to reuse; leaves it
   // invalid when the sheep model is not local (reuse then does nothing).
@@ -92,11 +114,13 @@ class InternalModel {
                           ReferenceRollout* ref);
 
  private:
-  void run(const PredictionStart& start, const Candidate& c, Rollout* out,
-           const ReferenceRollout* ref, ReferenceRollout* keep);
+  void run(const PredictionStart& start, const NavigatorPath& nav, Rollout* out,
+           const ReferenceRollout* ref, ReferenceRollout* keep, bool stop_if_infeasible);
   void sheep_accelerations(const SheepPopulation& pop, int j, const ReferenceRollout* ref,
                            ReferenceRollout* keep, double* min_pair_m);
   void mark_changed_inputs(const SheepPopulation& pop, int j, const ReferenceRollout& ref);
+  void mark_changed_inputs_direct(const SheepPopulation& pop, int j, const ReferenceRollout& ref,
+                                  double reach_m);
 
   std::unique_ptr<SheepBehaviour> sheep_;  // its own copy: scratch buffers and state per thread
   LocalSheepBehaviour* local_ = nullptr;   // sheep_, when its model is local
@@ -111,6 +135,7 @@ class InternalModel {
   std::vector<std::pair<int, int>> group_;  // (cell, sheep) of the changed sheep
   std::vector<Vec3> group_p_;
   std::vector<double> group_shift_;
+  NavigatorPath nav_;  // scratch of the candidate overloads
 };
 
 }  // namespace skyherd
