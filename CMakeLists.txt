@@ -11,6 +11,10 @@ endif()
 
 option(SKYHERD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKYHERD_BUILD_BENCH "Build the benchmarks" ON)
+# The sheep model's pair kernel: an AVX2 build of its vector loops besides the
+# baseline x86-64 (SSE2) one, chosen at run time where the CPU has AVX2 (same
+# bits either way; docs/performance.md). OFF: the baseline loops only.
+option(SKYHERD_VECTOR_AVX2 "Pair kernel: add AVX2 loops, chosen at run time" ON)
 
 # Same bits on every run and thread count: no fused multiply-add contraction,
 # no fast-math anywhere.

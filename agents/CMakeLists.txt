@@ -5,3 +5,6 @@ target_link_libraries(skyherd_agents PUBLIC skyherd_core)
 # are enabled): lets the compiler vectorise the pair loop of sheep_model.cpp.
 # Neither option changes a computed value; -ffp-contract=off still holds.
 target_compile_options(skyherd_agents PRIVATE -fno-math-errno -fno-trapping-math)
+if(SKYHERD_VECTOR_AVX2)
+  target_compile_definitions(skyherd_agents PRIVATE SKYHERD_VECTOR_AVX2=1)
+endif()

@@ -72,7 +72,9 @@ SheepModel::SheepModel(const SheepModelParams& params, const MotionLimits& limit
       alignment_(alignment),
       limits_(limits),
       r_safe_m_(r_safe_m),
-      sensing_radius_m_(sensing_radius_m) {}
+      sensing_radius_m_(sensing_radius_m) {
+  set_vector_path(default_vector_path());
+}
 
 std::unique_ptr<SheepBehaviour> SheepModel::clone() const {
   return std::make_unique<SheepModel>(*this);
@@ -174,21 +176,78 @@ void SheepModel::add_partners(const SheepPopulation& pop, int i, const int* js, 
   t.near2 = std::min(t.near2, s.near2);
 }
 
-// The squared distances from (xi, yi, zi) to a stretch of points, in the
-// operation order of Eigen's (p_i - p_j).squaredNorm(): (dx dx + dy dy) + dz dz.
-// A loop the compiler vectorises; on a CPU with AVX2, four at a time.
-__attribute__((target_clones("avx2", "default"))) static void squared_distances(
-    double xi, double yi, double zi, const double* x, const double* y, const double* z, int m,
-    double* d2) {
-  for (int k = 0; k < m; ++k) {
-    const double dx = xi - x[k], dy = yi - y[k], dz = zi - z[k];
-    d2[k] = dx * dx + dy * dy + dz * dz;
+namespace {
+
+// The two loops of the kernel that vectorise, written once and compiled
+// twice: for baseline x86-64 (SSE2, two lanes) and, where the build allows
+// it, for AVX2 (four lanes), chosen at run time. Each lane does the scalar
+// operations of one pair, so both give the same bits.
+//
+// Squared distances from (xi, yi, zi) to a stretch of points, in the order
+// of Eigen's (p_i - p_j).squaredNorm(): (dx dx + dy dy) + dz dz.
+#define SKYHERD_SQUARED_DISTANCES_BODY                         \
+  for (int k = 0; k < m; ++k) {                                \
+    const double dx = xi - x[k], dy = yi - y[k], dz = zi - z[k]; \
+    d2[k] = dx * dx + dy * dy + dz * dz;                       \
   }
+// Repulsion weights from squared distances (coincident centres give inf).
+#define SKYHERD_REPULSION_WEIGHTS_BODY \
+  for (int k = 0; k < m; ++k) w[k] = repulsion_weight(std::sqrt(d2[k]), r_safe, delta);
+
+void squared_distances_base(double xi, double yi, double zi, const double* __restrict x,
+                            const double* __restrict y, const double* __restrict z, int m,
+                            double* __restrict d2) {
+  SKYHERD_SQUARED_DISTANCES_BODY
+}
+void repulsion_weights_base(const double* __restrict d2, int m, double r_safe, double delta,
+                            double* __restrict w) {
+  SKYHERD_REPULSION_WEIGHTS_BODY
+}
+#if SKYHERD_VECTOR_AVX2
+__attribute__((target("avx2"))) void squared_distances_avx2(
+    double xi, double yi, double zi, const double* __restrict x, const double* __restrict y,
+    const double* __restrict z, int m, double* __restrict d2) {
+  SKYHERD_SQUARED_DISTANCES_BODY
+}
+__attribute__((target("avx2"))) void repulsion_weights_avx2(const double* __restrict d2, int m,
+                                                            double r_safe, double delta,
+                                                            double* __restrict w) {
+  SKYHERD_REPULSION_WEIGHTS_BODY
+}
+#endif
+#undef SKYHERD_SQUARED_DISTANCES_BODY
+#undef SKYHERD_REPULSION_WEIGHTS_BODY
+
+}  // namespace
+
+bool vector_path_available(VectorPath path) {
+  if (path == VectorPath::Baseline) return true;
+#if SKYHERD_VECTOR_AVX2
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
 }
 
-__attribute__((target_clones("avx2", "default"))) static void repulsion_weights(
-    const double* d2, int m, double r_safe, double delta, double* w) {
-  for (int k = 0; k < m; ++k) w[k] = repulsion_weight(std::sqrt(d2[k]), r_safe, delta);
+VectorPath default_vector_path() {
+  return vector_path_available(VectorPath::Avx2) ? VectorPath::Avx2 : VectorPath::Baseline;
+}
+
+const char* vector_path_name(VectorPath path) {
+  return path == VectorPath::Avx2 ? "avx2" : "baseline";
+}
+
+void SheepModel::set_vector_path(VectorPath path) {
+  vector_path_ = vector_path_available(path) ? path : VectorPath::Baseline;
+#if SKYHERD_VECTOR_AVX2
+  if (vector_path_ == VectorPath::Avx2) {
+    squared_distances_ = squared_distances_avx2;
+    repulsion_weights_ = repulsion_weights_avx2;
+    return;
+  }
+#endif
+  squared_distances_ = squared_distances_base;
+  repulsion_weights_ = repulsion_weights_base;
 }
 
 // The run of the point of rank ri against the partner ranks in
@@ -212,7 +271,7 @@ void SheepModel::add_rank_ranges(int ri, const int* ranges, int m) {
   int c = 0;
   for (int t = 0; t < m; ++t) {
     const int lo = ranges[2 * t], len = ranges[2 * t + 1] - lo;
-    squared_distances(xi, yi, zi, rx_.data() + lo, ry_.data() + lo, rz_.data() + lo, len, d2);
+    squared_distances_(xi, yi, zi, rx_.data() + lo, ry_.data() + lo, rz_.data() + lo, len, d2);
     const std::uint8_t* w = rwant_.data() + lo;
     // Branch-free: within R_s or not is a coin toss for the branch predictor.
     for (int k = 0; k < len; ++k) {
@@ -250,7 +309,7 @@ void SheepModel::accumulate(int ri, int c) {
   const int* __restrict nj = near_j_.data();
   const double* __restrict nd2 = near_d2_.data();
   double* __restrict nw = near_w_.data();
-  repulsion_weights(nd2, c, r_safe_m_, params_.delta_m, nw);
+  repulsion_weights_(nd2, c, r_safe_m_, params_.delta_m, nw);
   const double* __restrict x = rx_.data();
   const double* __restrict y = ry_.data();
   const double* __restrict z = rz_.data();
@@ -325,7 +384,7 @@ void SheepModel::sum_one_sheep(int i, int n) {
   double* nd2 = near_d2_.data();
   double* nw = near_w_.data();
   double* d2 = d2_.data();
-  squared_distances(rx_[i], ry_[i], rz_[i], rx_.data(), ry_.data(), rz_.data(), n, d2);
+  squared_distances_(rx_[i], ry_[i], rz_[i], rx_.data(), ry_.data(), rz_.data(), n, d2);
   // Hits before i, then hits after i.
   int c = 0;
   for (int k = 0; k < i; ++k) {
@@ -339,7 +398,7 @@ void SheepModel::sum_one_sheep(int i, int n) {
     nd2[c] = d2[k];
     c += static_cast<int>(d2[k] <= r2);
   }
-  repulsion_weights(nd2, c, r_safe_m_, params_.delta_m, nw);
+  repulsion_weights_(nd2, c, r_safe_m_, params_.delta_m, nw);
   const double* __restrict x = rx_.data();
   const double* __restrict y = ry_.data();
   const double* __restrict z = rz_.data();
@@ -419,7 +478,8 @@ void SheepModel::sum_pairs(const SheepPopulation& pop) {
     rvy_[k] = pop.v_mps[i].y();
     rvz_[k] = pop.v_mps[i].z();
     rwant_[k] = want_[i];
-    if (want_[i]) rsums_[k] = Sums{};
+    // The direct path writes a wanted sheep's sums whole (sum_one_sheep).
+    if (want_[i] && n > kPerSheepMax) rsums_[k] = Sums{};
   }
   if (use_grid_) {
     grid_.for_each_rank_partner_ranges(want_.data(), [&](int k, const int* ranges, int m) {
@@ -476,12 +536,13 @@ void SheepModel::accelerations_of(const SheepPopulation& pop, const std::uint8_t
                                   Vec3* a_out, double* nearest_m) {
   const int n = pop.n, na = pop.active();
   want_.assign(n, 0);
-  sums_.resize(n);
-  for (int i = 0; i < na; ++i)
-    if (!need || need[i]) {
-      want_[i] = 1;
-      sums_[i] = Sums{};  // the others' sums are never read
-    }
+  if (need) std::copy(need, need + na, want_.begin());
+  else std::fill(want_.begin(), want_.begin() + na, 1);
+  if (reference_kernel_) {
+    sums_.resize(n);
+    for (int i = 0; i < na; ++i)
+      if (want_[i]) sums_[i] = Sums{};  // the others' sums are never read
+  }
   prepare(pop);
   // Each pair once, in an order fixed by the positions alone, so a sheep's
   // sums do not depend on which other sheep are wanted.

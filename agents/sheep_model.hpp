@@ -54,6 +54,14 @@ SheepTerms sheep_terms(const SheepModelParams& m, double r_safe_m, const SheepPo
 // the w_ali term when alignment is false (position-only).
 Vec3 reference_velocity(const SheepModelParams& m, const SheepTerms& t, bool alignment = true);
 
+// The instruction set of the kernel's vector loops. Baseline x86-64 (SSE2)
+// runs everywhere; AVX2 is used where the CPU has it and the build includes
+// it (CMake option SKYHERD_VECTOR_AVX2). Both give the same bits.
+enum class VectorPath { Baseline, Avx2 };
+bool vector_path_available(VectorPath path);
+VectorPath default_vector_path();  // AVX2 where available
+const char* vector_path_name(VectorPath path);
+
 class SheepModel : public LocalSheepBehaviour {
  public:
   // alignment = false: the position-only model (no v_ali term).
@@ -90,6 +98,10 @@ class SheepModel : public LocalSheepBehaviour {
   // sheep by index, positions read from pop): the same bits as the default
   // kernel, which the tests check; slower.
   void set_reference_kernel(bool on) { reference_kernel_ = on; }
+  // The vector path of the default kernel (an unavailable one falls back to
+  // the baseline); chosen at construction by default_vector_path().
+  void set_vector_path(VectorPath path);
+  VectorPath vector_path() const { return vector_path_; }
 
   const SheepModelParams& params() const { return params_; }
   const MotionLimits& limits() const { return limits_; }
@@ -130,6 +142,10 @@ class SheepModel : public LocalSheepBehaviour {
   std::vector<int> near_j_;
   std::vector<double> near_d2_, near_w_;
   bool reference_kernel_ = false;
+  VectorPath vector_path_ = VectorPath::Baseline;
+  void (*squared_distances_)(double, double, double, const double*, const double*, const double*,
+                             int, double*) = nullptr;
+  void (*repulsion_weights_)(const double*, int, double, double, double*) = nullptr;
   // The default kernel's copy of the population by rank (the grid's order,
   // or the index on the direct path): one run of partners is then a few
   // contiguous stretches of these arrays, which vectorise.
