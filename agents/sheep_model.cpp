@@ -11,9 +11,7 @@ namespace skyherd {
 namespace {
 // Below this many sheep a direct scan beats building the grid.
 constexpr int kGridThreshold = 48;
-// Up to this many sheep (the direct path) each wanted sheep sums its own
-// pairs (SheepModel::sum_one_sheep).
-constexpr int kPerSheepMax = kGridThreshold;
+
 }  // namespace
 
 double smoothed_inflated_distance(double d_m, double r_safe_m, double delta_m) {
@@ -468,6 +466,12 @@ void SheepModel::sum_pairs(const SheepPopulation& pop) {
   rank_of_.resize(n);
   rsums_.resize(n);
   const int* order = use_grid_ ? grid_.order().data() : nullptr;
+  // Direct path with at most half the sheep wanted: each wanted sheep sums
+  // its own pairs, computing a pair of two wanted sheep twice; with more
+  // wanted, each pair once is cheaper.
+  int n_wanted = 0;
+  for (int i = 0; i < pop.active(); ++i) n_wanted += want_[i] != 0;
+  const bool per_sheep = !use_grid_ && 2 * n_wanted <= n;
   for (int k = 0; k < n; ++k) {
     const int i = order ? order[k] : k;
     rank_of_[i] = k;
@@ -479,7 +483,7 @@ void SheepModel::sum_pairs(const SheepPopulation& pop) {
     rvz_[k] = pop.v_mps[i].z();
     rwant_[k] = want_[i];
     // The direct path writes a wanted sheep's sums whole (sum_one_sheep).
-    if (want_[i] && n > kPerSheepMax) rsums_[k] = Sums{};
+    if (want_[i] && !per_sheep) rsums_[k] = Sums{};
   }
   if (use_grid_) {
     grid_.for_each_rank_partner_ranges(want_.data(), [&](int k, const int* ranges, int m) {
@@ -487,7 +491,7 @@ void SheepModel::sum_pairs(const SheepPopulation& pop) {
     });
     return;
   }
-  if (n <= kPerSheepMax) {
+  if (per_sheep) {
     for (int i = 0; i < n; ++i)
       if (rwant_[i]) sum_one_sheep(i, n);
     return;
