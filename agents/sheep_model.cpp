@@ -319,12 +319,40 @@ void SheepModel::accumulate(int ri, int c) {
   const bool want_i = want[ri] != 0;
   const double pix = x[ri], piy = y[ri], piz = z[ri];
   const double vix = vx[ri], viy = vy[ri], viz = vz[ri];
+  // The partner side of a pair: added to j's sums at once.
+  const auto give = [&](int j, int k, double rx, double ry, double rz) {
+    Sums& t = sums[j];
+    double* tp = t.p.data();
+    double* tv = t.v.data();
+    double* ts = t.sep.data();
+    tp[0] += pix;
+    tp[1] += piy;
+    tp[2] += piz;
+    tv[0] += vix;
+    tv[1] += viy;
+    tv[2] += viz;
+    ts[0] -= rx;
+    ts[1] -= ry;
+    ts[2] -= rz;
+    ++t.count;
+    t.near2 = std::min(t.near2, nd2[k]);
+  };
+  if (!want_i) {
+    // Every pair of the run has a wanted partner (add_rank_ranges kept no other).
+    for (int k = 0; k < c; ++k) {
+      const int j = nj[k];
+      double rx, ry, rz;
+      pair_repulsion(nd2[k], nw[k], pix - x[j], piy - y[j], piz - z[j], &rx, &ry, &rz);
+      give(j, k, rx, ry, rz);
+    }
+    return;
+  }
   Acc s;  // of i over this run
   for (int k = 0; k < c; ++k) {
     const int j = nj[k];
     double rx, ry, rz;
     pair_repulsion(nd2[k], nw[k], pix - x[j], piy - y[j], piz - z[j], &rx, &ry, &rz);
-    if (want_i) {
+    {
       s.px += x[j];
       s.py += y[j];
       s.pz += z[j];
@@ -336,25 +364,9 @@ void SheepModel::accumulate(int ri, int c) {
       s.sz += rz;
       s.near2 = std::min(s.near2, nd2[k]);
     }
-    if (want[j]) {
-      Sums& t = sums[j];
-      double* tp = t.p.data();
-      double* tv = t.v.data();
-      double* ts = t.sep.data();
-      tp[0] += pix;
-      tp[1] += piy;
-      tp[2] += piz;
-      tv[0] += vix;
-      tv[1] += viy;
-      tv[2] += viz;
-      ts[0] -= rx;
-      ts[1] -= ry;
-      ts[2] -= rz;
-      ++t.count;
-      t.near2 = std::min(t.near2, nd2[k]);
-    }
+    if (want[j]) give(j, k, rx, ry, rz);
   }
-  if (!want_i || c == 0) return;
+  if (c == 0) return;
   Sums& t = sums[ri];
   t.p += Vec3(s.px, s.py, s.pz);
   t.v += Vec3(s.vx, s.vy, s.vz);

@@ -11,9 +11,12 @@ namespace skyherd {
 
 namespace {
 
-// Up to this many predicted sheep the changed inputs are found by a direct
-// scan rather than per grid cell.
-constexpr int kDirectMarkMax = 48;
+// The changed inputs are found by a direct scan (every unmarked sheep in
+// the box around the changed ones, against each of them) rather than per
+// grid cell when the sheep are few or the changed ones are: the scan costs
+// about unmarked x changed distance tests, the cells O(cells + sheep).
+constexpr int kDirectMarkMaxSheep = 48;
+constexpr int kDirectMarkMaxChanged = 64;
 
 void record_step(int j, const Vec3& nav_p, const std::vector<Vec3>& p, Rollout* out) {
   const int n = out->n_sheep;
@@ -98,7 +101,7 @@ void InternalModel::mark_changed_inputs(const SheepPopulation& pop, int j,
   const Vec3& nav_ref = ref.rollout.nav_p_m[j];
   if (nav == nav_ref && changed_list_.empty()) return;
   const double reach_m = local_->interaction_radius_m() * (1 + 1e-9) + 1e-9;
-  if (na <= kDirectMarkMax) {
+  if (na <= kDirectMarkMaxSheep || static_cast<int>(changed_list_.size()) <= kDirectMarkMaxChanged) {
     mark_changed_inputs_direct(pop, j, ref, reach_m);
     return;
   }
