@@ -44,7 +44,8 @@ int run_audit(const AuditArgs& a) {
     dir.commit();
     std::cout << "audit: " << a.trajectory << ": " << r.samples << " samples of " << r.agents << " agents: "
               << (r.clean() ? "clean" : std::to_string(r.violations()) + " violations") << "\n  "
-              << counts_line(r) << "\noutputs: " << a.out << " (audit.json, audit.md)\n";
+              << counts_line(r) << "\n"
+              << (profiles_summary_line(r).empty() ? "" : "  " + profiles_summary_line(r) + "\n") << "outputs: " << a.out << " (audit.json, audit.md)\n";
     return r.clean() ? 0 : 1;
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
@@ -98,6 +99,15 @@ void add_audit_command(CLI::App& app, std::function<int()>* action) {
   cmd->add_option("--closest-pairs", s.closest_pairs, "Number of closest pairs listed")->capture_default_str();
   cmd->add_option("--max-events", s.max_events, "Events kept in the outputs (counts are always complete)")
       ->capture_default_str();
+  cmd->add_option("--profile", s.profiles,
+                  "Separation profile to check and count (repeatable): a built-in NAME (contact, "
+                  "near_mid_air_collision, loss_of_separation, well_clear) or NAME=KIND:V1[,V2[,V3]]"
+                  "[,persist=M/N][,above=Z] with KIND sphere (distance), cylinder or ellipsoid (horizontal, "
+                  "vertical), well_clear (horizontal, vertical, tau), in m and s. Without --profile and "
+                  "--profiles the built-ins are reported, not counted (docs/audit.md)");
+  cmd->add_option("--profiles", s.profile_file,
+                  "Profile file (YAML: separation profiles and drone-show caps, counted), e.g. "
+                  "audit/profiles/drone_show.yaml");
   cmd->callback([a, action] { *action = [a] { return run_audit(*a); }; });
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "audit/profile_file.hpp"
 #include "core/errors.hpp"
 #include "core/number_format.hpp"
 #include "scenarios/scenario_io.hpp"
@@ -44,8 +45,40 @@ AuditConfig audit_config_for(const Scenario& s) {
   c.altitude_floor_m = s.altitude_floor_m;
   c.sheep_limits = s.sheep.limits;
   c.navigator_limits = s.navigator.limits;
+  c.profiles = builtin_profiles(s.r_indiv_m, s.r_safe_m);
   return c;
 }
+
+namespace {
+
+// The profiles the command line asks for, the built-in set when it asks for
+// none; built-ins are scaled from the final radii.
+void plan_profiles(const AuditSettings& s, AuditConfig* c) {
+  c->profiles.clear();
+  c->drone_show_caps = DroneShowCaps{};
+  if (s.profiles.empty() && s.profile_file.empty()) {
+    c->profiles = builtin_profiles(c->r_indiv_m, c->r_safe_m);
+    return;
+  }
+  if (!s.profile_file.empty()) {
+    ProfileFile f = load_profile_file(s.profile_file);
+    c->profiles = f.profiles;
+    c->drone_show_caps = f.caps;
+  }
+  for (const std::string& spec : s.profiles) {
+    try {
+      c->profiles.push_back(parse_profile_spec(spec, c->r_indiv_m, c->r_safe_m));
+    } catch (const std::invalid_argument& e) {
+      bad("--profile '" + spec + "': " + e.what());
+    }
+    for (std::size_t i = 0; i + 1 < c->profiles.size(); ++i)
+      if (c->profiles[i].name == c->profiles.back().name)
+        bad("--profile '" + spec + "': the name '" + c->profiles.back().name + "' is already used (by " +
+            c->profiles[i].origin + "; give each profile its own name)");
+  }
+}
+
+}  // namespace
 
 AuditPlan plan_audit(const AuditSettings& s) {
   AuditPlan plan;
@@ -97,6 +130,7 @@ AuditPlan plan_audit(const AuditSettings& s) {
     plan.read.navigator_id = *s.navigator_id;
     plan.read.navigator_id_source = "--navigator-id";
   }
+  plan_profiles(s, &c);
   validate(c);  // cannot fail after the checks above
   return plan;
 }
@@ -212,6 +246,83 @@ json event_json(const AuditEvent& e) {
   return j;
 }
 
+json profile_event_json(const ProfileEvent& e) {
+  json j;
+  j["agents"] = agents_json(e.a, e.b);
+  j["pair"] = pair_kind_name(e.pair);
+  j["start_s"] = e.t_start_s;
+  j["end_s"] = e.t_end_s;
+  j["samples"] = e.samples;
+  j["t_cpa_s"] = e.t_cpa_s;
+  j["horizontal_miss_m"] = e.horizontal_miss_m;
+  j["vertical_miss_m"] = e.vertical_miss_m;
+  j["ratio_cpa"] = e.ratio_cpa;
+  j["min_distance_m"] = e.min_distance_m;
+  j["t_min_s"] = e.t_min_s;
+  j["open_at_end"] = e.open_at_end;
+  return j;
+}
+
+json thresholds_json(const SeparationProfile& p) {
+  json j;
+  if (p.kind == VolumeKind::Sphere) {
+    j["distance_m"] = p.distance_m;
+    return j;
+  }
+  j["horizontal_m"] = p.distance_m;
+  j["vertical_m"] = p.vertical_m;
+  if (p.kind == VolumeKind::WellClear) j["tau_s"] = p.tau_s;
+  return j;
+}
+
+json profile_json(const ProfileResult& r) {
+  const SeparationProfile& p = r.profile;
+  json j;
+  j["kind"] = volume_kind_name(p.kind);
+  j["thresholds"] = thresholds_json(p);
+  j["min_altitude_m"] = num_or_null(p.min_altitude_m);
+  j["persistence"] = {{"m", p.persistence_m}, {"n", p.persistence_n}};
+  j["counts_as_violation"] = p.counts_as_violation;
+  j["origin"] = p.origin;
+  j["events"] = r.events;
+  json by_pair;
+  for (int k = 0; k < kPairKinds; ++k) by_pair[pair_kind_name(static_cast<PairKind>(k))] = r.events_by_pair[k];
+  j["events_by_pair"] = by_pair;
+  j["samples"] = r.samples;
+  j["suppressed_samples"] = r.suppressed_samples;
+  j["worst"] = r.worst ? profile_event_json(*r.worst) : json(nullptr);
+  json ev = json::array();
+  for (const ProfileEvent& e : r.events_list) ev.push_back(profile_event_json(e));
+  j["events_list"] = ev;
+  j["events_truncated"] = r.events_truncated;
+  return j;
+}
+
+const char* drone_show_unit(int cap) {
+  return cap == kMaxAcceleration ? "mps2" : cap == kMaxAltitude ? "m" : "mps";
+}
+
+json drone_show_json(const AuditReport& r) {
+  const DroneShowCaps& c = r.config.drone_show_caps;
+  json j;
+  j["counts_as_violation"] = c.counts_as_violation;
+  for (int cap = 0; cap < kDroneShowCaps; ++cap) {
+    const CheckResult& x = r.drone_show[cap];
+    const std::string unit = drone_show_unit(cap);
+    json k;
+    k["checked"] = std::isfinite(drone_show_cap_limit(c, cap));
+    k["cap_" + unit] = num_or_null(drone_show_cap_limit(c, cap));
+    k["count"] = x.count;
+    if (x.count == 0) {
+      k["worst"] = nullptr;
+    } else {
+      k["worst"] = {{"t_s", x.worst.t_s}, {"agent", x.worst.a}, {"value_" + unit, x.worst.value}};
+    }
+    j[drone_show_cap_name(cap)] = k;
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string audit_json(const AuditReport& r) {
@@ -287,6 +398,10 @@ std::string audit_json(const AuditReport& r) {
   for (const AuditEvent& e : r.events) ev.push_back(event_json(e));
   j["events"] = ev;
   j["events_truncated"] = r.events_truncated;
+  json prof = json::object();
+  for (const ProfileResult& p : r.profiles) prof[p.profile.name] = profile_json(p);
+  j["profiles"] = prof;
+  j["drone_show_caps"] = drone_show_json(r);
   return j.dump(2) + "\n";
 }
 
@@ -325,7 +440,91 @@ std::string worst_cap_text(const CheckResult& c, const char* unit) {
          " " + unit + " > cap " + g(w.limit) + " " + unit;
 }
 
+std::string thresholds_text(const SeparationProfile& p) {
+  switch (p.kind) {
+    case VolumeKind::Sphere: return "|r| < " + g(p.distance_m) + " m";
+    case VolumeKind::Cylinder: return "h < " + g(p.distance_m) + " m and v < " + g(p.vertical_m) + " m";
+    case VolumeKind::Ellipsoid: return "(h/" + g(p.distance_m) + ")^2 + (v/" + g(p.vertical_m) + ")^2 < 1";
+    case VolumeKind::WellClear:
+      return "v < " + g(p.vertical_m) + " m and (h < " + g(p.distance_m) + " m or tau_mod < " + g(p.tau_s) +
+             " s with h_cpa < " + g(p.distance_m) + " m)";
+  }
+  return "";
+}
+
+std::string profile_event_text(const ProfileEvent& e) {
+  return "t = " + g(e.t_start_s) + " to " + g(e.t_end_s) + " s, agents " + agents_text(e.a, e.b) + " (" +
+         pair_kind_name(e.pair) + "), closest at " + g(e.t_cpa_s) + " s: h " + g(e.horizontal_miss_m) + " m, v " +
+         g(e.vertical_miss_m) + " m, ratio " + g(e.ratio_cpa);
+}
+
+void profiles_markdown(const AuditReport& r, std::ostringstream& o) {
+  if (!r.profiles.empty()) {
+    o << "## Separation profiles\n\n";
+    o << "h and v: horizontal and vertical separation of the centres; ratio: how deep in the volume (1 on its "
+         "boundary), at the closest point of approach, on straight lines between the samples. Analogs of the "
+         "field's terms, no claim of compliance with any standard (docs/audit.md).\n\n";
+    o << "| profile | violation while | above | m of n | counted | events | samples (suppressed) | worst |\n";
+    o << "|---|---|---:|---:|---|---:|---:|---|\n";
+    for (const ProfileResult& p : r.profiles) {
+      const SeparationProfile& s = p.profile;
+      o << "| " << s.name << " (" << volume_kind_name(s.kind) << ") | " << thresholds_text(s) << " | "
+        << (std::isfinite(s.min_altitude_m) ? g(s.min_altitude_m) + " m" : std::string("-")) << " | "
+        << s.persistence_m << " of " << s.persistence_n << " | " << (s.counts_as_violation ? "yes" : "no") << " | "
+        << p.events << " | " << p.samples << " (" << p.suppressed_samples << ") | "
+        << (p.worst ? profile_event_text(*p.worst) : std::string("-")) << " |\n";
+    }
+    o << "\n";
+    for (const ProfileResult& p : r.profiles) {
+      if (p.events_list.empty()) continue;
+      o << "### " << p.profile.name << "\n\n";
+      if (p.events_truncated)
+        o << "Only the first " << p.events_list.size() << " events to end are listed.\n\n";
+      o << "| start [s] | end [s] | agents | pair | t_cpa [s] | h [m] | v [m] | ratio | min distance [m] | samples |\n";
+      o << "|---:|---:|---|---|---:|---:|---:|---:|---:|---:|\n";
+      for (const ProfileEvent& e : p.events_list)
+        o << "| " << g(e.t_start_s) << " | " << g(e.t_end_s) << (e.open_at_end ? " (open)" : "") << " | "
+          << agents_text(e.a, e.b) << " | " << pair_kind_name(e.pair) << " | " << g(e.t_cpa_s) << " | "
+          << g(e.horizontal_miss_m) << " | " << g(e.vertical_miss_m) << " | " << g(e.ratio_cpa) << " | "
+          << g(e.min_distance_m) << " | " << e.samples << " |\n";
+      o << "\n";
+    }
+  }
+  const DroneShowCaps& c = r.config.drone_show_caps;
+  if (!c.any()) return;
+  o << "## Drone-show caps\n\n";
+  o << "Every agent, named as the drone-show validators name them" << (c.counts_as_violation ? "" : " (not counted)")
+    << ".\n\n| check | cap | count | worst |\n|---|---:|---:|---|\n";
+  const char* units[kDroneShowCaps] = {"m/s", "m/s", "m/s", "m/s^2", "m"};
+  for (int cap = 0; cap < kDroneShowCaps; ++cap) {
+    const double lim = drone_show_cap_limit(c, cap);
+    const CheckResult& x = r.drone_show[cap];
+    o << "| " << drone_show_cap_name(cap) << " | " << (std::isfinite(lim) ? g(lim) + " " + units[cap] : "not checked")
+      << " | " << x.count << " | "
+      << (x.count ? "t = " + g(x.worst.t_s) + " s, agent " + std::to_string(x.worst.a) + ", " + g(x.worst.value) + " " +
+                        units[cap]
+                  : std::string("-"))
+      << " |\n";
+  }
+  o << "\n";
+}
+
 }  // namespace
+
+std::string profiles_summary_line(const AuditReport& r) {
+  std::string s;
+  for (const ProfileResult& p : r.profiles)
+    s += (s.empty() ? "" : ", ") + p.profile.name + " " + std::to_string(p.events) +
+         (p.profile.counts_as_violation ? "" : " (not counted)");
+  if (r.config.drone_show_caps.any()) {
+    s += s.empty() ? "" : "; ";
+    s += "drone-show caps";
+    for (int cap = 0; cap < kDroneShowCaps; ++cap)
+      if (std::isfinite(drone_show_cap_limit(r.config.drone_show_caps, cap)))
+        s += std::string(" ") + drone_show_cap_name(cap) + " " + std::to_string(r.drone_show[cap].count);
+  }
+  return s.empty() ? s : "profile events: " + s;
+}
 
 std::string audit_markdown(const AuditReport& r) {
   const AuditConfig& c = r.config;
@@ -420,6 +619,8 @@ std::string audit_markdown(const AuditReport& r) {
         << " | " << g(p.t_s) << " |\n";
     o << "\n";
   }
+
+  profiles_markdown(r, o);
 
   o << "## Events\n\n";
   if (r.events.empty()) {

@@ -4,6 +4,7 @@
 // as audit.json and audit.md (docs/audit.md).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "audit/auditor.hpp"
 #include "audit/trajectory_reader.hpp"
@@ -11,8 +12,9 @@
 
 namespace skyherd {
 
-// Radii, floor and caps of a scenario: what `skyherd run` checks its own
-// run against, and `skyherd audit --scenario` a file.
+// Radii, floor and caps of a scenario, and the built-in profiles for its
+// radii (not counted as violations): what `skyherd run` checks its own run
+// against, and `skyherd audit --scenario` a file.
 AuditConfig audit_config_for(const Scenario& s);
 
 // Caps in flag order.
@@ -30,6 +32,11 @@ struct AuditSettings {
   double cap_tolerance_abs = 1e-9;
   int closest_pairs = 20;
   long long max_events = 10000;
+  // Separation profiles (docs/audit.md, "Profiles"): --profile values
+  // (parse_profile_spec) and a --profiles file (audit/profile_file.hpp).
+  // Neither: the built-in set, reported but not counted as violations.
+  std::vector<std::string> profiles;
+  std::string profile_file;  // empty: none
 };
 
 struct AuditPlan {
@@ -38,7 +45,8 @@ struct AuditPlan {
 };
 
 // Loads the scenario if any, applies the flags, checks the result. Throws
-// InputError ("skyherd audit: ..." or the scenario's FILE:LINE:COL message).
+// InputError ("skyherd audit: ..." or the scenario's or profile file's
+// FILE:LINE:COL message).
 AuditPlan plan_audit(const AuditSettings& s);
 
 // Streams the CSV through an Auditor. Throws InputError "FILE:LINE: ...".
@@ -47,5 +55,9 @@ AuditReport audit_trajectory_file(const std::string& path, const AuditPlan& plan
 // The report as audit.json (nlohmann, 2-space indent) and audit.md.
 std::string audit_json(const AuditReport& r);
 std::string audit_markdown(const AuditReport& r);
+
+// One line for the terminal: each profile's events ("contact 0,
+// well_clear 3 (not counted)") and the drone-show cap counts.
+std::string profiles_summary_line(const AuditReport& r);
 
 }  // namespace skyherd

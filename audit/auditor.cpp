@@ -9,6 +9,8 @@
 #include <utility>
 
 #include "agents/caps.hpp"
+#include "audit/cpa.hpp"
+#include "audit/profile_tracker.hpp"
 #include "core/spatial_grid.hpp"
 #include "engine/contact_query.hpp"
 
@@ -166,6 +168,50 @@ MotionLimits inflate(const MotionLimits& l, double rel, double abs) {
 
 bool valid_bound(double b) { return b >= 0 && !std::isnan(b); }  // +inf allowed
 
+// A motion above which an agent is paired with every agent directly instead
+// of through a grid (see interval_pass): twice the median of x, at least
+// floor, raised to the 99th percentile if more than 1 % of x exceed it, so
+// that one teleporting outlier does not blow up the grid's cells.
+double motion_threshold(const std::vector<double>& x, double floor, std::vector<double>* sorted) {
+  *sorted = x;
+  const std::size_t mid = sorted->size() / 2;
+  std::nth_element(sorted->begin(), sorted->begin() + mid, sorted->end());
+  double th = std::max(floor, 2 * (*sorted)[mid]);
+  const std::size_t allowed = x.size() / 100;
+  if (static_cast<std::size_t>(std::count_if(x.begin(), x.end(), [&](double v) { return v > th; })) > allowed) {
+    const std::size_t k = sorted->size() - 1 - allowed;
+    std::nth_element(sorted->begin(), sorted->begin() + k, sorted->end());
+    th = std::max(th, (*sorted)[k]);
+  }
+  return th;
+}
+
+// The figures of a stretch of one segment, s in [lo, hi] of [t0, t1].
+Stretch stretch_of(const PairSegment& seg, const SegmentViolation& sv, double t0, double t1) {
+  auto time = [&](double s) { return s == 1 ? t1 : t0 + s * (t1 - t0); };
+  Stretch x;
+  x.empty = false;
+  x.t_start_s = time(sv.s_lo);
+  x.t_end_s = time(sv.s_hi);
+  x.ratio_cpa = sv.ratio_cpa;
+  x.t_cpa_s = time(sv.s_cpa);
+  x.r_cpa = seg.at(sv.s_cpa);
+  x.min_distance_m = sv.closest.distance_m;
+  x.t_min_s = time(sv.closest.s);
+  return x;
+}
+
+// The figures of one instant.
+Stretch point_of(const SeparationProfile& p, const Vec3& r, double t) {
+  Stretch x;
+  x.empty = false;
+  x.t_start_s = x.t_end_s = x.t_cpa_s = x.t_min_s = t;
+  x.ratio_cpa = separation_ratio(p, r);
+  x.r_cpa = r;
+  x.min_distance_m = r.norm();
+  return x;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -190,6 +236,20 @@ void validate(const AuditConfig& c) {
   if (!(std::isfinite(c.cap_tolerance_rel) && c.cap_tolerance_rel >= 0)) fail("cap_tolerance_rel must be >= 0");
   if (!(std::isfinite(c.cap_tolerance_abs) && c.cap_tolerance_abs >= 0)) fail("cap_tolerance_abs must be >= 0");
   if (c.closest_pairs < 0) fail("closest_pairs must be >= 0");
+  for (std::size_t i = 0; i < c.profiles.size(); ++i) {
+    try {
+      validate(c.profiles[i]);
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.profiles[j].name == c.profiles[i].name) fail("profile name '" + c.profiles[i].name + "' given twice");
+  }
+  try {
+    validate(c.drone_show_caps);
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
 }
 
 const char* event_kind_name(EventKind k) {
@@ -213,8 +273,13 @@ const char* pair_kind_name(PairKind k) {
 }
 
 std::int64_t AuditReport::violations() const {
-  return contacts.events + near_misses.events + contacts_between.events + near_misses_between.events +
-         speed.count + acceleration.count + altitude.count;
+  std::int64_t v = contacts.events + near_misses.events + contacts_between.events + near_misses_between.events +
+                   speed.count + acceleration.count + altitude.count;
+  for (const ProfileResult& p : profiles)
+    if (p.profile.counts_as_violation) v += p.events;
+  if (config.drone_show_caps.counts_as_violation)
+    for (const CheckResult& c : drone_show) v += c.count;
+  return v;
 }
 
 // ---------------------------------------------------------------------------
@@ -267,6 +332,19 @@ struct Auditor::Impl {
   ClosestPairs closest;
   AuditReport rep;
 
+  // 6. Profiles: one tracker and one list of steps each; the broadphase of
+  // profile_pass (its own grid; relative displacements, see there).
+  std::vector<ProfileTracker> trackers;
+  std::vector<std::vector<PairStep>> steps;
+  double profile_extent_m = 0;  // largest static_extent_m
+  double profile_tau_s = 0;     // largest tau of a well_clear profile
+  SpatialGrid pgrid;
+  std::vector<double> u_norm, u_sorted, comp;
+  std::vector<char> ufast, newly;
+  std::vector<int> ufast_list, newly_list;
+  MotionLimits show_tol;  // drone-show velocity caps, inflated (only the velocity fields)
+  double show_acc_tol = kInf;
+
   explicit Impl(const AuditConfig& c) : cfg(c), closest(c.closest_pairs) {
     lim[0] = c.sheep_limits;
     lim[1] = c.navigator_limits;
@@ -274,6 +352,21 @@ struct Auditor::Impl {
     two_ri = 2 * c.r_indiv_m;
     two_rs = 2 * c.r_safe_m;
     rep.config = c;
+    for (const SeparationProfile& p : c.profiles) {
+      trackers.emplace_back(p.persistence_m, p.persistence_n);
+      ProfileResult r;
+      r.profile = p;
+      rep.profiles.push_back(r);
+      profile_extent_m = std::max(profile_extent_m, static_extent_m(p));
+      if (p.kind == VolumeKind::WellClear) profile_tau_s = std::max(profile_tau_s, p.tau_s);
+    }
+    steps.resize(c.profiles.size());
+    const DroneShowCaps& d = c.drone_show_caps;
+    show_tol = unchecked_limits();
+    show_tol.v_max_hor_mps = inflate(d.max_velocity_xy_mps, c.cap_tolerance_rel, c.cap_tolerance_abs);
+    show_tol.v_max_up_mps = inflate(d.max_velocity_z_up_mps, c.cap_tolerance_rel, c.cap_tolerance_abs);
+    show_tol.v_max_down_mps = inflate(d.max_velocity_z_down_mps, c.cap_tolerance_rel, c.cap_tolerance_abs);
+    show_acc_tol = inflate(d.max_acceleration_mps2, c.cap_tolerance_rel, c.cap_tolerance_abs);
   }
 
   int role_slot(int i) const { return roles[i] == Role::Navigator ? 1 : 0; }
@@ -292,6 +385,14 @@ struct Auditor::Impl {
   void check_cap(CheckResult* r, bool accel, const Vec3& x, double t, int i);
   void take_events(RunTracker* tr);
   void record_event(AuditEvent e, CheckResult* r);
+  // 6. and 7.
+  void profile_first_pass();
+  void profile_pass();
+  void profile_test_pair(int i, int j, double h);
+  void profile_static_tests(const std::vector<char>& newly_active);
+  void take_profile_events(std::size_t p);
+  void check_drone_show(bool accel, const Vec3& x, double t, int i);
+  void drone_show_excess(int cap, double value, double t, int i);
 };
 
 void Auditor::Impl::start(const std::vector<AgentSample>& s) {
@@ -549,13 +650,24 @@ void Auditor::Impl::sample_pass() {
     }
   }
 
-  // 4. Given velocities and accelerations.
+  // 4. Given velocities and accelerations (and 7.).
   if (has_v)
     for (int i = 0; i < n; ++i)
-      if (act[i]) check_cap(&rep.speed, false, cur.v[i], t, i);
+      if (act[i]) {
+        check_cap(&rep.speed, false, cur.v[i], t, i);
+        check_drone_show(false, cur.v[i], t, i);
+      }
   if (has_a)
     for (int i = 0; i < n; ++i)
-      if (act[i]) check_cap(&rep.acceleration, true, cur.a[i], t, i);
+      if (act[i]) {
+        check_cap(&rep.acceleration, true, cur.a[i], t, i);
+        check_drone_show(true, cur.a[i], t, i);
+      }
+  // 7. Altitude ceiling.
+  if (std::isfinite(cfg.drone_show_caps.max_altitude_m))
+    for (int i = 0; i < n; ++i)
+      if (act[i] && p[i].z() > cfg.drone_show_caps.max_altitude_m)
+        drone_show_excess(kMaxAltitude, p[i].z(), t, i);
 }
 
 // Closest approach of i < j moving in straight lines from prev to cur.
@@ -649,17 +761,7 @@ void Auditor::Impl::interval_pass() {
   // covers any pair that can come within 2 r_safe: |dp| changes by at most
   // disp_i + disp_j along a straight line. d_th: twice the median motion (at
   // least r_safe), raised to the 99th percentile if more than 1 % exceed it.
-  disp_sorted = disp;
-  const std::size_t mid = disp_sorted.size() / 2;
-  std::nth_element(disp_sorted.begin(), disp_sorted.begin() + mid, disp_sorted.end());
-  double d_th = std::max(cfg.r_safe_m, 2 * disp_sorted[mid]);
-  const std::size_t allowed = static_cast<std::size_t>(n) / 100;
-  if (static_cast<std::size_t>(std::count_if(disp.begin(), disp.end(), [&](double x) { return x > d_th; })) >
-      allowed) {
-    const std::size_t k = disp_sorted.size() - 1 - allowed;
-    std::nth_element(disp_sorted.begin(), disp_sorted.begin() + k, disp_sorted.end());
-    d_th = std::max(d_th, disp_sorted[k]);
-  }
+  const double d_th = motion_threshold(disp, cfg.r_safe_m, &disp_sorted);
   fast.assign(n, 0);
   fast_list.clear();
   for (int i = 0; i < n; ++i)
@@ -694,12 +796,16 @@ void Auditor::Impl::derived_caps() {
       if (!alive[i]) continue;
       vd[i] = (cur.p[i] - prev.p[i]) / h;
       check_cap(&rep.speed, false, vd[i], prev.t, i);
+      check_drone_show(false, vd[i], prev.t, i);
     }
     if (!has_a && have_vd_prev) {
       const double hm = (h_prev + h) / 2;
       for (int i = 0; i < n; ++i)
-        if (vd_ok[i] && vd_prev_ok[i])
-          check_cap(&rep.acceleration, true, (vd[i] - vd_prev[i]) / hm, t_prevprev, i);
+        if (vd_ok[i] && vd_prev_ok[i]) {
+          const Vec3 a = (vd[i] - vd_prev[i]) / hm;
+          check_cap(&rep.acceleration, true, a, t_prevprev, i);
+          check_drone_show(true, a, t_prevprev, i);
+        }
     }
     vd_prev.swap(vd);
     vd_prev_ok.swap(vd_ok);
@@ -708,8 +814,212 @@ void Auditor::Impl::derived_caps() {
     t_prevprev = prev.t;
   } else if (!has_a) {
     for (int i = 0; i < n; ++i)
-      if (alive[i]) check_cap(&rep.acceleration, true, (cur.v[i] - prev.v[i]) / h, prev.t, i);
+      if (alive[i]) {
+        const Vec3 a = (cur.v[i] - prev.v[i]) / h;
+        check_cap(&rep.acceleration, true, a, prev.t, i);
+        check_drone_show(true, a, prev.t, i);
+      }
   }
+}
+
+
+// ---------------------------------------------------------------------------
+// 7. Drone-show caps: every agent, the values the role caps see.
+
+void Auditor::Impl::check_drone_show(bool accel, const Vec3& x, double t, int i) {
+  if (accel) {
+    const double m = x.norm();  // the validators bound the 3D norm
+    if (m > show_acc_tol) drone_show_excess(kMaxAcceleration, m, t, i);
+    return;
+  }
+  const double xy = std::sqrt(x.x() * x.x() + x.y() * x.y());
+  if (xy > show_tol.v_max_hor_mps) drone_show_excess(kMaxVelocityXY, xy, t, i);
+  if (x.z() > show_tol.v_max_up_mps) drone_show_excess(kMaxVelocityZUp, x.z(), t, i);
+  if (-x.z() > show_tol.v_max_down_mps) drone_show_excess(kMaxVelocityZDown, -x.z(), t, i);
+}
+
+void Auditor::Impl::drone_show_excess(int cap, double value, double t, int i) {
+  CheckResult& r = rep.drone_show[cap];
+  const double limit = drone_show_cap_limit(cfg.drone_show_caps, cap);
+  ++r.count;
+  if (r.count == 1 || value - limit > r.worst.value - r.worst.limit) {
+    r.worst = WorstCase{};
+    r.worst.t_s = t;
+    r.worst.a = ids[i];
+    r.worst.value = value;
+    r.worst.limit = limit;
+    r.worst.component = drone_show_cap_name(cap);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// 6. Profiles. At each sample after the first, every pair that can violate a
+// profile on the interval just ended is put through the closed-form
+// geometry (audit/cpa.hpp), and each tracker decides the interval's first
+// sample (audit/profile_tracker.hpp).
+
+// Pairs with an agent marked in newly_active (active at cur, but not over
+// the interval before, or the first sample): tested at cur alone, with no
+// relative velocity (a real-time detector has no velocity from one fix).
+void Auditor::Impl::profile_static_tests(const std::vector<char>& newly_active) {
+  newly_list.clear();
+  for (int i = 0; i < n; ++i)
+    if (newly_active[i]) newly_list.push_back(i);
+  if (newly_list.empty()) return;
+  pgrid.build(cur.p.data(), n, profile_extent_m);
+  for (int i : newly_list)
+    pgrid.for_each_within(cur.p[i], profile_extent_m, [&](int j, double) {
+      if (j == i || !cur.active[j] || (newly_active[j] && j < i)) return;
+      const int a = std::min(i, j), b = std::max(i, j);
+      const Vec3 r = cur.p[a] - cur.p[b];
+      for (std::size_t k = 0; k < cfg.profiles.size(); ++k) {
+        const SeparationProfile& pr = cfg.profiles[k];
+        if (!violates(pr, r, Vec3::Zero(), cur.p[a].z(), cur.p[b].z())) continue;
+        PairStep st;
+        st.key = pair_key(a, b);
+        st.next_violates = true;
+        st.next_point = point_of(pr, r, cur.t);
+        steps[k].push_back(st);
+      }
+    });
+}
+
+void Auditor::Impl::profile_first_pass() {
+  if (trackers.empty()) return;
+  for (std::vector<PairStep>& st : steps) st.clear();
+  newly.assign(cur.active.begin(), cur.active.end());
+  profile_static_tests(newly);
+  for (std::size_t k = 0; k < trackers.size(); ++k) {
+    std::sort(steps[k].begin(), steps[k].end(), [](const PairStep& x, const PairStep& y) { return x.key < y.key; });
+    trackers[k].seed(steps[k]);
+  }
+}
+
+// One pair i < j over [prev.t, cur.t], every profile.
+void Auditor::Impl::profile_test_pair(int i, int j, double h) {
+  PairSegment seg;
+  seg.r0 = prev.p[i] - prev.p[j];
+  seg.r1 = cur.p[i] - cur.p[j];
+  seg.za0 = prev.p[i].z();
+  seg.za1 = cur.p[i].z();
+  seg.zb0 = prev.p[j].z();
+  seg.zb1 = cur.p[j].z();
+  seg.h_s = h;
+  const double dmin = closest_approach(seg).distance_m;
+  const double w = (seg.r1 - seg.r0).norm() / h;
+  for (std::size_t k = 0; k < cfg.profiles.size(); ++k) {
+    const SeparationProfile& pr = cfg.profiles[k];
+    // No violation beyond static_extent (+ tau w for well clear) anywhere
+    // on the segment, r1 included.
+    const double reach = static_extent_m(pr) + (pr.kind == VolumeKind::WellClear ? pr.tau_s * w : 0);
+    if (!(dmin < reach)) continue;
+    const SegmentViolation sv = violation_on_segment(pr, seg);
+    if (!sv.any) continue;
+    PairStep st;
+    st.key = pair_key(i, j);
+    if (sv.s_lo < 1) st.segment = stretch_of(seg, sv, prev.t, cur.t);
+    st.next_violates = sv.at_end;
+    if (sv.at_end) st.next_point = point_of(pr, seg.r1, cur.t);
+    steps[k].push_back(st);
+  }
+}
+
+void Auditor::Impl::profile_pass() {
+  if (trackers.empty()) return;
+  const double h = cur.t - prev.t;
+  for (std::vector<PairStep>& st : steps) st.clear();
+  // The broadphase works on displacements relative to the median one
+  // (component-wise, over the agents alive on the interval): a flock that
+  // moves as a whole keeps its pairs' separations, and both bounds below
+  // depend only on differences of displacements, u_i - u_j = d_i - d_j.
+  Vec3 median = Vec3::Zero();
+  for (int c = 0; c < 3; ++c) {
+    comp.clear();
+    for (int i = 0; i < n; ++i)
+      if (alive[i]) comp.push_back(cur.p[i][c] - prev.p[i][c]);
+    if (comp.empty()) break;
+    std::nth_element(comp.begin(), comp.begin() + comp.size() / 2, comp.end());
+    median[c] = comp[comp.size() / 2];
+  }
+  u_norm.assign(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    if (alive[i]) u_norm[i] = ((cur.p[i] - prev.p[i]) - median).norm();
+  // A pair can violate a profile on the interval only if at some s
+  // |r(s)| < E + tau w (w = |u_i - u_j| / h, the relative speed), and
+  // |r0| <= |r(s)| + |u_i - u_j|: so |r0| < E + K (|u_i| + |u_j|) with E the
+  // largest static extent and K = 1 + tau / h. Agents with |u| above u_th
+  // are paired with everyone directly, the others through a grid over the
+  // previous positions (as interval_pass does).
+  const double big_e = profile_extent_m;
+  const double big_k = 1 + profile_tau_s / h;
+  const double u_th = motion_threshold(u_norm, 0, &u_sorted);
+  ufast.assign(n, 0);
+  ufast_list.clear();
+  for (int i = 0; i < n; ++i)
+    if (u_norm[i] > u_th) {
+      ufast[i] = 1;
+      ufast_list.push_back(i);
+    }
+  pgrid.build(prev.p.data(), n, big_e + 2 * big_k * u_th);
+  for (int i = 0; i < n; ++i) {
+    if (ufast[i] || !alive[i]) continue;
+    pgrid.for_each_within(prev.p[i], big_e + big_k * (u_norm[i] + u_th), [&](int j, double) {
+      if (j > i && !ufast[j] && alive[j]) profile_test_pair(i, j, h);
+    });
+  }
+  for (int i : ufast_list)
+    for (int j = 0; j < n; ++j) {
+      if (j == i || (ufast[j] && j < i) || !alive[j]) continue;
+      const double reach = big_e + big_k * (u_norm[i] + u_norm[j]);
+      if ((prev.p[i] - prev.p[j]).squaredNorm() <= reach * reach) profile_test_pair(std::min(i, j), std::max(i, j), h);
+    }
+  // Agents active now but not over the whole interval.
+  newly.assign(n, 0);
+  bool any_newly = false;
+  for (int i = 0; i < n; ++i) {
+    newly[i] = cur.active[i] && !alive[i];
+    any_newly = any_newly || newly[i];
+  }
+  if (any_newly) profile_static_tests(newly);
+  const std::int64_t k_prev = n_samples - 1;  // prev's index
+  for (std::size_t k = 0; k < trackers.size(); ++k) {
+    std::sort(steps[k].begin(), steps[k].end(), [](const PairStep& x, const PairStep& y) { return x.key < y.key; });
+    trackers[k].advance(k_prev, steps[k]);
+    take_profile_events(k);
+  }
+}
+
+void Auditor::Impl::take_profile_events(std::size_t k) {
+  ProfileResult& r = rep.profiles[k];
+  for (const TrackedEvent& te : trackers[k].closed()) {
+    const int i = key_a(te.key), j = key_b(te.key);
+    const Stretch& f = te.figures;
+    ProfileEvent e;
+    e.a = ids[i];
+    e.b = ids[j];
+    e.pair = pair_kind(i, j);
+    e.t_start_s = f.t_start_s;
+    e.t_end_s = f.t_end_s;
+    e.samples = te.samples;
+    e.t_cpa_s = f.t_cpa_s;
+    e.ratio_cpa = f.ratio_cpa;
+    e.horizontal_miss_m = std::hypot(f.r_cpa.x(), f.r_cpa.y());
+    e.vertical_miss_m = std::abs(f.r_cpa.z());
+    e.min_distance_m = f.min_distance_m;
+    e.t_min_s = f.t_min_s;
+    e.open_at_end = te.open_at_end;
+    ++r.events;
+    ++r.events_by_pair[static_cast<int>(e.pair)];
+    if (!r.worst || std::tie(e.ratio_cpa, e.t_start_s, e.a, e.b) <
+                        std::tie(r.worst->ratio_cpa, r.worst->t_start_s, r.worst->a, r.worst->b))
+      r.worst = e;
+    if (r.events_list.size() < cfg.max_events) {
+      r.events_list.push_back(e);
+    } else {
+      r.events_truncated = true;
+    }
+  }
+  trackers[k].closed().clear();
 }
 
 // ---------------------------------------------------------------------------
@@ -733,8 +1043,10 @@ void Auditor::add_sample(double t_s, const std::vector<AgentSample>& agents) {
   if (m.n_samples > 0) {
     m.interval_pass();
     m.derived_caps();
+    m.profile_pass();
   } else {
     m.rep.t_start_s = t_s;
+    m.profile_first_pass();
   }
   m.rep.t_end_s = t_s;
   ++m.n_samples;
@@ -785,6 +1097,16 @@ AuditReport Auditor::finish() {
     return std::make_tuple(x.t_start_s, static_cast<int>(x.kind), x.a, x.b) <
            std::make_tuple(y.t_start_s, static_cast<int>(y.kind), y.a, y.b);
   });
+  for (std::size_t k = 0; k < m.trackers.size(); ++k) {
+    m.trackers[k].finish(m.n_samples - 1);
+    m.take_profile_events(k);
+    ProfileResult& p = r.profiles[k];
+    p.samples = m.trackers[k].samples_in_events();
+    p.suppressed_samples = m.trackers[k].suppressed_samples();
+    std::sort(p.events_list.begin(), p.events_list.end(), [](const ProfileEvent& x, const ProfileEvent& y) {
+      return std::tie(x.t_start_s, x.a, x.b) < std::tie(y.t_start_s, y.a, y.b);
+    });
+  }
   return std::move(r);
 }
 

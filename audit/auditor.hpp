@@ -10,7 +10,10 @@
 // 2. near misses: pairs closer than 2 r_safe, not in contact; 3. contacts and
 // near misses between samples, on straight-line motion from one sample to the
 // next; 4. speed and acceleration caps (given, or finite differences);
-// 5. altitude below the floor.
+// 5. altitude below the floor. Also, separately reported: 6. the named
+// separation profiles (contact, near_mid_air_collision, loss_of_separation,
+// well_clear, or any others; audit/separation_profile.hpp), each with its own
+// events and closest points of approach; 7. the drone-show validators' caps.
 //
 // Used by `skyherd audit` (apps/audit_command.hpp) on a CSV and by
 // `skyherd run` step by step (add_state), so both report the same figures.
@@ -21,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "audit/separation_profile.hpp"
 #include "core/limits.hpp"
 #include "core/state.hpp"
 #include "core/vec.hpp"
@@ -62,7 +66,12 @@ struct AuditConfig {
   double cap_tolerance_rel = 1e-6;
   double cap_tolerance_abs = 1e-9;
   int closest_pairs = 20;          // length of AuditReport::closest_pairs
-  std::size_t max_events = 10000;  // events kept in AuditReport::events
+  std::size_t max_events = 10000;  // events kept in AuditReport::events (and per profile)
+  // 6. Separation profiles, reported in this order under their names
+  // (unique). Empty: none.
+  std::vector<SeparationProfile> profiles;
+  // 7. Drone-show caps on every agent (each +inf: not checked).
+  DroneShowCaps drone_show_caps;
 };
 
 // Throws std::invalid_argument naming the first bad field.
@@ -121,6 +130,38 @@ struct PairMinimum {
   double t_s = 0;
 };
 
+// A pair's violation of one profile, from the first to the last sample in
+// violation (with m-of-n persistence, see audit/profile_tracker.hpp), with
+// its closest point of approach in the profile's terms.
+struct ProfileEvent {
+  int a = 0, b = 0;  // agent ids, a < b
+  PairKind pair = PairKind::SheepSheep;
+  // When the pair entered and left the profile's volume, on straight lines
+  // between the samples.
+  double t_start_s = 0, t_end_s = 0;
+  std::int64_t samples = 0;  // samples in violation (docs/audit.md, "Profiles")
+  // Closest point of approach: where separation_ratio (audit/cpa.hpp) is
+  // smallest, and the horizontal and vertical separation there.
+  double t_cpa_s = 0;
+  double ratio_cpa = 0;
+  double horizontal_miss_m = 0, vertical_miss_m = 0;
+  double min_distance_m = 0, t_min_s = 0;  // smallest centre distance and when
+  bool open_at_end = false;  // still counted at the last sample
+};
+
+struct ProfileResult {
+  SeparationProfile profile;
+  std::int64_t events = 0;
+  std::int64_t events_by_pair[kPairKinds] = {0, 0, 0, 0};
+  std::int64_t samples = 0;             // pair-samples in violation inside events
+  std::int64_t suppressed_samples = 0;  // pair-samples in violation that persistence left out
+  // The event with the smallest ratio_cpa (ties: earliest start, then ids).
+  std::optional<ProfileEvent> worst;
+  // Sorted by (t_start, a, b); only the first max_events to end are kept.
+  std::vector<ProfileEvent> events_list;
+  bool events_truncated = false;
+};
+
 struct AuditReport {
   AuditConfig config;
   std::string input;  // file name (set by audit_trajectory_file), for the outputs
@@ -151,8 +192,14 @@ struct AuditReport {
   std::vector<AuditEvent> events;
   bool events_truncated = false;
 
+  // 6. One per config.profiles, in order.
+  std::vector<ProfileResult> profiles;
+  // 7. Per DroneShowCap: agent-values over the cap (altitude: agent-samples).
+  CheckResult drone_show[kDroneShowCaps];
+
   // Contact and near-miss events at and between samples, speed, acceleration
-  // and altitude violations.
+  // and altitude violations; plus the events of the profiles and the
+  // drone-show caps whose counts_as_violation is set.
   std::int64_t violations() const;
   bool clean() const { return violations() == 0; }
   std::int64_t cap_violations() const { return speed.count + acceleration.count; }

@@ -9,5 +9,6 @@ add_library(skyherd_scenarios STATIC
   yaml_writer.cpp
   checks.cpp
   placement.cpp
-  sweep_io.cpp)
+  sweep_io.cpp
+  yaml_tree.cpp)
 target_link_libraries(skyherd_scenarios PUBLIC skyherd_core PRIVATE yaml-cpp)
