@@ -464,13 +464,16 @@ std::string show_csv() {
   // 2.99 m from then on: one min_distance event from t = 0.75, open at the
   // end, closest at its start (|r| = sqrt(4 + 0.375^2)). Drone 2 flies far
   // away at 11 m/s, then 5 m/s: over 10 m/s once (t = 0) and one
-  // acceleration of |5 - 11| / 1 = 6 > 4 m/s^2 (t = 0).
+  // acceleration of |5 - 11| / 1 = 6 > 4 m/s^2 (t = 0). Drone 3 hovers, then
+  // climbs at 5 m/s: 5 m/s^2 straight up at t = 0 (the validators bound |a|
+  // in 3D) and over 2 m/s up at t = 1 and 2.
   std::string s = "t,agent,x,y,z\n";
-  const double x2[4] = {100, 111, 116, 121};
+  const double x2[4] = {100, 111, 116, 121}, z3[4] = {10, 10, 15, 20};
   for (int k = 0; k < 4; ++k) {
     s += std::to_string(k) + ",0,0,0," + format_number(1 + 2.0 * k) + "\n";
     s += std::to_string(k) + ",1,2,0," + format_number(1 + 2.5 * k) + "\n";
     s += std::to_string(k) + ",2," + format_number(x2[k]) + ",0,10\n";
+    s += std::to_string(k) + ",3,-100,0," + format_number(z3[k]) + "\n";
   }
   return s;
 }
@@ -498,26 +501,27 @@ TEST(ProfileDroneShow, ShippedProfileOnAHandMadeTakeOff) {
   EXPECT_NEAR(e.min_distance_m, std::hypot(2.0, 0.375), 1e-12);
   EXPECT_NEAR(e.horizontal_miss_m, 2, 1e-12);
   EXPECT_NEAR(e.vertical_miss_m, 0.375, 1e-12);
-  EXPECT_EQ(r.drone_show[kMaxVelocityZUp].count, 3);
-  EXPECT_EQ(r.drone_show[kMaxVelocityZUp].worst.a, 1);
-  EXPECT_NEAR(r.drone_show[kMaxVelocityZUp].worst.value, 2.5, 1e-12);
+  EXPECT_EQ(r.drone_show[kMaxVelocityZUp].count, 3 + 2);
+  EXPECT_EQ(r.drone_show[kMaxVelocityZUp].worst.a, 3);
+  EXPECT_EQ(r.drone_show[kMaxVelocityZUp].worst.value, 5);
   EXPECT_EQ(r.drone_show[kMaxVelocityZDown].count, 0);
   EXPECT_EQ(r.drone_show[kMaxVelocityXY].count, 1);
   EXPECT_EQ(r.drone_show[kMaxVelocityXY].worst.value, 11);
-  EXPECT_EQ(r.drone_show[kMaxAcceleration].count, 1);
+  EXPECT_EQ(r.drone_show[kMaxAcceleration].count, 2);
   EXPECT_EQ(r.drone_show[kMaxAcceleration].worst.value, 6);
+  EXPECT_EQ(r.drone_show[kMaxAcceleration].worst.a, 2);
   EXPECT_EQ(r.drone_show[kMaxAltitude].count, 0);
-  EXPECT_EQ(r.violations(), 1 + 3 + 1 + 1);
+  EXPECT_EQ(r.violations(), 1 + 5 + 1 + 2);
   // The JSON carries them under the validators' names.
   const auto j = nlohmann::json::parse(audit_json(r));
   EXPECT_EQ(j["profiles"]["min_distance"]["events"], 1);
   EXPECT_EQ(j["profiles"]["min_distance"]["thresholds"]["distance_m"], 2.99);
   EXPECT_EQ(j["profiles"]["min_distance"]["min_altitude_m"], 2.5);
-  EXPECT_EQ(j["drone_show_caps"]["max_velocity_z_up"]["count"], 3);
+  EXPECT_EQ(j["drone_show_caps"]["max_velocity_z_up"]["count"], 5);
   EXPECT_EQ(j["drone_show_caps"]["max_velocity_z_up"]["cap_mps"], 2);
   EXPECT_EQ(j["drone_show_caps"]["max_acceleration"]["worst"]["value_mps2"], 6);
   EXPECT_FALSE(j["clean"].get<bool>());
-  EXPECT_TRUE(contains(audit_markdown(r), "| max_velocity_z_up | 2 m/s | 3 |"));
+  EXPECT_TRUE(contains(audit_markdown(r), "| max_velocity_z_up | 2 m/s | 5 |"));
   fs::remove(csv);
 }
 
