@@ -338,6 +338,11 @@ struct Auditor::Impl {
   std::vector<std::vector<PairStep>> steps;
   double profile_extent_m = 0;  // largest static_extent_m
   double profile_tau_s = 0;     // largest tau of a well_clear profile
+  // Per profile: static_extent_m and tau (well_clear) or 0; the largest
+  // horizontal threshold (every kind's distance_m) and vertical one.
+  std::vector<double> extent_m, reach_tau_s;
+  double reach_hor_max_m = 0, reach_ver_max_m = 0;
+  std::vector<int> pcell_start, pcell_fill, pcell_order;  // pgrid's points by cell
   SpatialGrid pgrid;
   std::vector<double> u_norm, u_sorted, comp;
   std::vector<char> ufast, newly;
@@ -359,6 +364,10 @@ struct Auditor::Impl {
       rep.profiles.push_back(r);
       profile_extent_m = std::max(profile_extent_m, static_extent_m(p));
       if (p.kind == VolumeKind::WellClear) profile_tau_s = std::max(profile_tau_s, p.tau_s);
+      extent_m.push_back(static_extent_m(p));
+      reach_tau_s.push_back(p.kind == VolumeKind::WellClear ? p.tau_s : 0);
+      reach_hor_max_m = std::max(reach_hor_max_m, p.distance_m);
+      reach_ver_max_m = std::max(reach_ver_max_m, p.kind == VolumeKind::Sphere ? p.distance_m : p.vertical_m);
     }
     steps.resize(c.profiles.size());
     const DroneShowCaps& d = c.drone_show_caps;
@@ -905,14 +914,18 @@ void Auditor::Impl::profile_test_pair(int i, int j, double h) {
   seg.zb0 = prev.p[j].z();
   seg.zb1 = cur.p[j].z();
   seg.h_s = h;
-  const double dmin = closest_approach(seg).distance_m;
-  const double w = (seg.r1 - seg.r0).norm() / h;
+  // The smallest |r(s)|^2 on the segment, for a cheap rejection: no
+  // violation beyond static_extent (+ tau w for well clear) anywhere on it,
+  // r1 included. The margin covers the rounding of this shortcut.
+  const Vec3 d = seg.r1 - seg.r0;
+  const double a = d.squaredNorm();
+  const double s_min = a > 0 ? std::clamp(-seg.r0.dot(d) / a, 0.0, 1.0) : 0.0;
+  const double dmin2 = (seg.r0 + s_min * d).squaredNorm() * (1 - 1e-12);
+  const double w = std::sqrt(a) / h;
   for (std::size_t k = 0; k < cfg.profiles.size(); ++k) {
+    const double reach = extent_m[k] + reach_tau_s[k] * w;
+    if (!(dmin2 < reach * reach)) continue;
     const SeparationProfile& pr = cfg.profiles[k];
-    // No violation beyond static_extent (+ tau w for well clear) anywhere
-    // on the segment, r1 included.
-    const double reach = static_extent_m(pr) + (pr.kind == VolumeKind::WellClear ? pr.tau_s * w : 0);
-    if (!(dmin < reach)) continue;
     const SegmentViolation sv = violation_on_segment(pr, seg);
     if (!sv.any) continue;
     PairStep st;
@@ -944,14 +957,27 @@ void Auditor::Impl::profile_pass() {
   u_norm.assign(n, 0.0);
   for (int i = 0; i < n; ++i)
     if (alive[i]) u_norm[i] = ((cur.p[i] - prev.p[i]) - median).norm();
-  // A pair can violate a profile on the interval only if at some s
-  // |r(s)| < E + tau w (w = |u_i - u_j| / h, the relative speed), and
-  // |r0| <= |r(s)| + |u_i - u_j|: so |r0| < E + K (|u_i| + |u_j|) with E the
-  // largest static extent and K = 1 + tau / h. Agents with |u| above u_th
-  // are paired with everyone directly, the others through a grid over the
-  // previous positions (as interval_pass does).
-  const double big_e = profile_extent_m;
-  const double big_k = 1 + profile_tau_s / h;
+  // A pair can violate profile p on the interval only if at some s its
+  // horizontal separation is below H_p (+ tau w for well clear, w = |u_i -
+  // u_j| / h the relative speed) and its vertical one below V_p (the
+  // thresholds of separation_profile.hpp; tau_mod < tau needs h < D + tau w),
+  // and along the segment each changes by at most |u_i - u_j| <= |u_i| +
+  // |u_j| = U. So h0 < reach_h(U) = max_p H_p + K_p U (K_p = 1 + tau_p / h)
+  // and |z0| < reach_v(U) = max_p V_p + U. Agents with |u| above u_th are
+  // paired with everyone directly; the others through a grid over the
+  // previous positions, each pair from its end with the larger |u| (ties:
+  // the lower index), whose box of reach(2 |u|) holds every partner. One
+  // line above every profile's: max H_p + (max K_p) U.
+  const double k_max = 1 + profile_tau_s / h;
+  auto reach_h = [&](double u) { return reach_hor_max_m + k_max * u; };
+  auto reach_v = [&](double u) { return reach_ver_max_m + u; };
+  auto maybe = [&](int i, int j) {
+    const double u = u_norm[i] + u_norm[j];
+    const Vec3 r0 = prev.p[i] - prev.p[j];
+    const double rh = reach_h(u);
+    if (std::abs(r0.z()) <= reach_v(u) && r0.x() * r0.x() + r0.y() * r0.y() <= rh * rh)
+      profile_test_pair(std::min(i, j), std::max(i, j), h);
+  };
   const double u_th = motion_threshold(u_norm, 0, &u_sorted);
   ufast.assign(n, 0);
   ufast_list.clear();
@@ -960,19 +986,31 @@ void Auditor::Impl::profile_pass() {
       ufast[i] = 1;
       ufast_list.push_back(i);
     }
-  pgrid.build(prev.p.data(), n, big_e + 2 * big_k * u_th);
+  // Cells of the largest static extent, with per-cell lists for box queries.
+  pgrid.build(prev.p.data(), n, profile_extent_m);
+  pcell_start.assign(static_cast<std::size_t>(pgrid.n_cells()) + 1, 0);
+  for (int i = 0; i < n; ++i) ++pcell_start[pgrid.cell_of(i) + 1];
+  for (std::size_t c = 1; c < pcell_start.size(); ++c) pcell_start[c] += pcell_start[c - 1];
+  pcell_fill.assign(pcell_start.begin(), pcell_start.end() - 1);
+  pcell_order.resize(n);
+  for (int i = 0; i < n; ++i) pcell_order[pcell_fill[pgrid.cell_of(i)]++] = i;
   for (int i = 0; i < n; ++i) {
     if (ufast[i] || !alive[i]) continue;
-    pgrid.for_each_within(prev.p[i], big_e + big_k * (u_norm[i] + u_th), [&](int j, double) {
-      if (j > i && !ufast[j] && alive[j]) profile_test_pair(i, j, h);
+    const double ui = u_norm[i];
+    const double rh = reach_h(2 * ui), rv = reach_v(2 * ui);
+    const Vec3 half(rh, rh, rv);
+    pgrid.for_each_cell_in_box(prev.p[i] - half, prev.p[i] + half, [&](int c) {
+      for (int k = pcell_start[c]; k < pcell_start[c + 1]; ++k) {
+        const int j = pcell_order[k];
+        if (j == i || ufast[j] || !alive[j]) continue;
+        const double uj = u_norm[j];
+        if (uj < ui || (uj == ui && j > i)) maybe(i, j);
+      }
     });
   }
   for (int i : ufast_list)
-    for (int j = 0; j < n; ++j) {
-      if (j == i || (ufast[j] && j < i) || !alive[j]) continue;
-      const double reach = big_e + big_k * (u_norm[i] + u_norm[j]);
-      if ((prev.p[i] - prev.p[j]).squaredNorm() <= reach * reach) profile_test_pair(std::min(i, j), std::max(i, j), h);
-    }
+    for (int j = 0; j < n; ++j)
+      if (j != i && !(ufast[j] && j < i) && alive[j]) maybe(i, j);
   // Agents active now but not over the whole interval.
   newly.assign(n, 0);
   bool any_newly = false;

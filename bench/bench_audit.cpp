@@ -3,7 +3,9 @@
 // skyherd's trajectory.csv format (generated to a temporary file first, not
 // timed). Each case runs once; counters: wall seconds, peak RSS of the
 // process (getrusage; run one case per process for a clean figure, as
-// scripts/bench_audit.sh does), CSV size. Run e.g.
+// scripts/bench_audit.sh does), CSV size. The CSV cases run with the
+// separation profiles of `skyherd audit` without --profile (the built-ins,
+// profiles:1) or with none (profiles:0, the audit before profiles). Run e.g.
 //   skyherd_bench --benchmark_filter='Audit(Feed|Csv)/agents:10000/samples:1000'
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -123,6 +125,7 @@ void report(benchmark::State& state, double seconds, const AuditReport& r, doubl
   state.counters["contact_events"] = static_cast<double>(r.contacts.events + r.contacts_between.events);
   state.counters["near_miss_events"] = static_cast<double>(r.near_misses.events + r.near_misses_between.events);
   state.counters["cap_violations"] = static_cast<double>(r.cap_violations());
+  for (const ProfileResult& p : r.profiles) state.counters["profile_" + p.profile.name + "_events"] = static_cast<double>(p.events);
 }
 
 void BM_AuditFeed(benchmark::State& state) {
@@ -197,6 +200,7 @@ void BM_AuditCsv(benchmark::State& state) {
   const std::uintmax_t size = write_csv(path, n, samples, format);
   AuditPlan plan;
   plan.config = bench_config();
+  if (state.range(3) != 0) plan.config.profiles = builtin_profiles(plan.config.r_indiv_m, plan.config.r_safe_m);
   plan.read.navigator_id = n - 1;  // format 1 has no role column
   for (auto _ : state) {
     const double rss0 = peak_rss_mb();
@@ -240,10 +244,11 @@ BENCHMARK(BM_AuditFeed)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK(BM_AuditCsv)
-    ->ArgNames({"agents", "samples", "minimal"})
-    ->Args({1000, 1000, 0})
-    ->Args({10000, 1000, 0})
-    ->Args({10000, 1000, 1})
+    ->ArgNames({"agents", "samples", "minimal", "profiles"})
+    ->Args({1000, 1000, 0, 0})
+    ->Args({1000, 1000, 0, 1})
+    ->Args({10000, 1000, 0, 1})
+    ->Args({10000, 1000, 1, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

@@ -15,7 +15,7 @@ fi
 for f in 'BM_AuditFeed/agents:10000/samples:100/' \
          'BM_AuditFeed/agents:10000/samples:1000/' \
          'BM_AuditCsvParseOnly/agents:10000/samples:1000/' \
-         'BM_AuditCsv/agents:10000/samples:1000/minimal:0/' \
-         'BM_AuditCsv/agents:10000/samples:1000/minimal:1/'; do
+         'BM_AuditCsv/agents:10000/samples:1000/minimal:0/profiles:1/' \
+         'BM_AuditCsv/agents:10000/samples:1000/minimal:1/profiles:1/'; do
   "$bench" --benchmark_filter="$f" 2>/dev/null | grep '^BM_'
 done
