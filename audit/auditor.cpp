@@ -986,8 +986,11 @@ void Auditor::Impl::profile_pass() {
       ufast[i] = 1;
       ufast_list.push_back(i);
     }
-  // Cells of the largest static extent, with per-cell lists for box queries.
-  pgrid.build(prev.p.data(), n, profile_extent_m);
+  // Cells of half the larger side of a typical agent's box (|u| = u_th / 2,
+  // the median unless raised), with per-cell lists for the box queries: the
+  // cells visited then hold little more than the box.
+  const double u_typ = 0.5 * u_th;
+  pgrid.build(prev.p.data(), n, 0.5 * std::max(reach_h(2 * u_typ), reach_v(2 * u_typ)));
   pcell_start.assign(static_cast<std::size_t>(pgrid.n_cells()) + 1, 0);
   for (int i = 0; i < n; ++i) ++pcell_start[pgrid.cell_of(i) + 1];
   for (std::size_t c = 1; c < pcell_start.size(); ++c) pcell_start[c] += pcell_start[c - 1];
