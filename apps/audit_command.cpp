@@ -104,7 +104,8 @@ void add_audit_command(CLI::App& app, std::function<int()>* action) {
                   "near_mid_air_collision, loss_of_separation, well_clear) or NAME=KIND:V1[,V2[,V3]]"
                   "[,persist=M/N][,above=Z] with KIND sphere (distance), cylinder or ellipsoid (horizontal, "
                   "vertical), well_clear (horizontal, vertical, tau), in m and s. Without --profile and "
-                  "--profiles the built-ins are reported, not counted (docs/audit.md)");
+                  "--profiles the built-ins are reported, not counted (docs/audit.md)")
+      ->allow_extra_args(false);  // one value per --profile, so a later positional stays one
   cmd->add_option("--profiles", s.profile_file,
                   "Profile file (YAML: separation profiles and drone-show caps, counted), e.g. "
                   "audit/profiles/drone_show.yaml");

@@ -1,5 +1,6 @@
 #include "audit/audit_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -539,7 +540,13 @@ std::string audit_markdown(const AuditReport& r) {
                                                 : "second differences of the positions")
     << ".\n\n";
   if (r.clean()) {
-    o << "**Result: clean** (no contact, near miss, cap or altitude violation).\n\n";
+    o << "**Result: clean** (no contact, near miss, cap or altitude violation"
+      << (std::any_of(r.profiles.begin(), r.profiles.end(),
+                      [](const ProfileResult& p) { return p.profile.counts_as_violation; }) ||
+                  (c.drone_show_caps.counts_as_violation && c.drone_show_caps.any())
+              ? ", no event of a counted profile or drone-show cap"
+              : "")
+      << ").\n\n";
   } else {
     o << "**Result: " << r.violations() << " violations.**\n\n";
   }

@@ -655,6 +655,8 @@ TEST(ProfileCommand, ExitStatusesWithProfiles) {
   EXPECT_EQ(j["profiles"]["near"]["events"], 1);
   EXPECT_EQ(j["violations"], 1);
   EXPECT_EQ(run_audit_cli(base + " --profile near=sphere:1.9"), 0);
+  // One value per --profile: the trajectory may follow it.
+  EXPECT_EQ(run_audit_cli("--profile near=sphere:2.2 " + base), 1);
   // Bad values: 2, and the outputs stay as they were.
   const std::string before = read_text(out / "audit.json");
   EXPECT_EQ(run_audit_cli(base + " --profile near=sphere"), 2);
