@@ -343,6 +343,38 @@ TEST(ProfileContact, ContactProfileCountsWhatTheContactChecksCount) {
                                 r.near_misses_between.events);
 }
 
+TEST(ProfileContact, OneSampleAndAnAgentComingBack) {
+  // A single sample with a pair 0.3 m apart: one contact event at t = 0.
+  AuditConfig c = config();
+  c.profiles = {profile("contact", VolumeKind::Sphere, 0.5)};
+  const AuditReport one = audit({0}, {{Vec3(0, 0, 10), Vec3(0.3, 0, 10)}}, c);
+  ASSERT_EQ(one.profiles[0].events, 1);
+  EXPECT_EQ(one.profiles[0].samples, 1);
+  EXPECT_EQ(one.profiles[0].events_list[0].t_start_s, 0);
+  EXPECT_EQ(one.profiles[0].events_list[0].t_end_s, 0);
+  EXPECT_NEAR(one.profiles[0].events_list[0].min_distance_m, 0.3, 1e-15);
+  // Agent 1 inactive at t = 0 and 1, back at t = 2 and 3, 0.3 m from agent
+  // 0 all along: in violation at t = 2 (tested alone, no interval before
+  // it) and 3, as the contact check counts it.
+  Auditor au(c);
+  for (int k = 0; k < 4; ++k) {
+    std::vector<AgentSample> s(2);
+    s[0].id = 0;
+    s[0].p_m = Vec3(0, 0, 10);
+    s[1].id = 1;
+    s[1].p_m = Vec3(0.3, 0, 10);
+    s[1].active = k >= 2;
+    au.add_sample(k, s);
+  }
+  const AuditReport back = au.finish();
+  EXPECT_EQ(back.contacts.count, 2);
+  ASSERT_EQ(back.profiles[0].events, 1);
+  EXPECT_EQ(back.profiles[0].samples, 2);
+  EXPECT_EQ(back.profiles[0].events_list[0].t_start_s, 2);
+  EXPECT_EQ(back.profiles[0].events_list[0].t_end_s, 3);
+  EXPECT_TRUE(back.profiles[0].events_list[0].open_at_end);
+}
+
 // ------------------------------------------------------------ broadphase against all pairs
 
 // Every pair through the closed forms and a tracker, no broadphase: the
