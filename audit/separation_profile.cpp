@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/number_format.hpp"
 
 namespace skyherd {
 
