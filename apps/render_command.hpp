@@ -34,6 +34,8 @@ RenderSettings render_settings_for(const Scenario& s, const std::vector<std::str
 
 struct RenderCommandArgs {
   std::string run_dir;
+  std::string out_dir;                // --out: a new directory for the outputs ("": RUN_DIR itself)
+  bool overwrite = false;             // replace earlier outputs (same names in RUN_DIR, or --out's)
   std::optional<std::string> camera;  // fixed | follow | orbit (same as --set render.camera=...)
   std::vector<std::string> sets;      // render.key=value, repeatable
   bool frames = false;                // also RUN_DIR/frames/NNNNNN.png
@@ -46,16 +48,18 @@ struct RenderCommandArgs {
 
 // Renders a recorded run: the video (and frames) from its trajectory.csv and
 // scenario.yaml (its render: block, then --camera and --set render.k=v), and
-// the figures. Prints what it wrote on stdout. Throws InputError (bad
-// arguments or run files: exit 2) and RenderError (ffmpeg or gnuplot missing
-// or failing, no GL context: exit 4; the run's files are untouched and no
-// partial output is left).
+// the figures, into RUN_DIR or (--out) a new directory. Lists what it wrote on
+// stderr. Throws InputError (bad arguments or run files, nothing to render,
+// earlier outputs without --overwrite, a refused --out: exit 2), RenderError
+// (ffmpeg or gnuplot missing or failing, no GL context: exit 4; the run's
+// files are untouched and no partial output is left) and WriteError (exit 5).
 int run_render_command(const RenderCommandArgs& args);
 
 // --- after a run -------------------------------------------------------------
 
 struct RenderRunOptions {
   RenderSettings settings;
+  std::string out_dir;                 // where the outputs go ("": the run directory)
   bool video = false;                  // render RUN_DIR/<video_name> from the recorded run
   bool frames = false;                 // RUN_DIR/<frames_dir>/NNNNNN.png
   bool plots = true;                   // the four figures
@@ -67,7 +71,8 @@ struct RenderRunOptions {
   std::string ffmpeg = "ffmpeg";       // program, searched on PATH unless it has a '/'
 };
 
-// Renders the outputs of a finished run directory. Returns the files written.
+// Renders the outputs of a finished run directory into opt.out_dir (default:
+// the run directory). Returns the files written.
 // Throws InputError / RenderError; the run's data files are never touched.
 // The video, frames and still are written under temporary names and renamed
 // into place only when all are complete: on a failure none of them is (an
@@ -75,58 +80,5 @@ struct RenderRunOptions {
 // when the video failed; the RenderError then comes after them.
 std::vector<std::string> render_run_outputs(const std::string& run_dir, const Scenario& s,
                                             const RenderRunOptions& opt);
-
-// --- during a run (skyherd run --video) ---------------------------------------
-
-// Renders while the run simulates. Feeds the renderer the same records the
-// run writes to its files, in the same order, so the frames equal those of
-// `skyherd render` on the finished run directory, bit for bit.
-//
-//   LiveVideo video(s, rs, dir.file("video.mp4"));    // before the step loop
-//   per step, after contacts.observe() and nav_log.observe():
-//     video.observe_step(st.step, sim.time_s(), status, contacts);
-//   wherever traj.write(st, t, a) is called (both places):
-//     video.add_sample(st, t);
-//   after the loop, before dir.commit():
-//     const std::string video_error = video.finish();
-//
-// Never throws: a failure (ffmpeg missing or dying, no GL context) stops the
-// rendering, is kept, and finish() returns its message ("" when all went
-// well); the partial video is removed, and so is the frames directory when
-// LiveVideo created it. The simulation and its data files are not affected
-// by it.
-class LiveVideo {
- public:
-  LiveVideo(const Scenario& s, const RenderSettings& rs, const std::string& video_path,
-            const std::string& frames_dir = "", const std::string& ffmpeg = "ffmpeg");
-  ~LiveVideo();
-  LiveVideo(const LiveVideo&) = delete;
-  LiveVideo& operator=(const LiveVideo&) = delete;
-
-  void observe_step(std::int64_t step, double t_s, const NavigatorStatus& status, const ContactLog& contacts);
-  void add_sample(const WorldState& st, double t_s);
-  std::string finish();
-  bool ok() const { return error_.empty(); }
-  std::int64_t frames() const { return frames_; }
-
-  // Tests: called with every frame's data and pixels.
-  void set_frame_callback(std::function<void(const FrameData&, const ImageView&)> f);
-
- private:
-  template <class F>
-  void guarded(F&& f);
-
-  std::unique_ptr<RunRenderer> renderer_;
-  std::function<void(const FrameData&, const ImageView&)> callback_;
-  std::string error_;
-  std::string frames_dir_;
-  bool frames_dir_existed_ = false;  // not ours to remove on a failure
-  bool finished_ = false;
-  std::int64_t frames_ = 0;
-  std::int64_t last_replans_ = -1;  // as NavigatorLog
-  std::string last_mode_;           // as the runner's mode_change events
-  size_t contacts_seen_ = 0;
-  double dt_s_ = 0;                 // events.csv times are step * dt
-};
 
 }  // namespace skyherd

@@ -674,7 +674,7 @@ TEST(ProfileCommand, ExitStatusesWithProfiles) {
   const fs::path csv =
       write_text("pass.csv", "t,agent,x,y,z\n0,0,-5,0,10\n0,1,5,0,12\n1,0,5,0,10\n1,1,-5,0,12\n");
   const fs::path out = scratch("out");
-  const std::string base = csv.string() + " --r-indiv 0.25 --r-safe 0.4 --out " + out.string();
+  const std::string base = csv.string() + " --r-indiv 0.25 --r-safe 0.4 --overwrite --out " + out.string();
   EXPECT_EQ(run_audit_cli(base), 0);  // built-ins reported, not counted
   auto j = nlohmann::json::parse(read_text(out / "audit.json"));
   EXPECT_EQ(j["profiles"].size(), 4u);
