@@ -119,7 +119,7 @@ TEST(WorldSensing, NoiseAndDropoutHaveTheGivenStatistics) {
   s.velocity_noise_mps = 0.2;
   s.dropout = 0.15;
   const int n = 200000;
-  double sum[6] = {}, sum2[6] = {}, cross_xy = 0, cross_pv = 0;
+  double sum[6] = {}, sum2[6] = {}, cross[6][6] = {};
   int kept = 0;
   const Vec3 p(1, 2, 3), v(-1, 0.5, 0);
   for (int i = 0; i < n; ++i) {
@@ -132,8 +132,8 @@ TEST(WorldSensing, NoiseAndDropoutHaveTheGivenStatistics) {
       sum[c] += e[c];
       sum2[c] += e[c] * e[c];
     }
-    cross_xy += e[0] * e[1];
-    cross_pv += e[2] * e[3];
+    for (int c = 0; c < 6; ++c)
+      for (int c2 = c + 1; c2 < 6; ++c2) cross[c][c2] += e[c] * e[c2];
   }
   const double q = s.dropout;
   EXPECT_NEAR(1.0 - double(kept) / n, q, 5 * std::sqrt(q * (1 - q) / n));
@@ -142,8 +142,10 @@ TEST(WorldSensing, NoiseAndDropoutHaveTheGivenStatistics) {
     // Var of the sample variance of unit normals: 2 / n.
     EXPECT_NEAR(sum2[c] / kept, 1.0, 5 * std::sqrt(2.0 / kept)) << c;
   }
-  EXPECT_NEAR(cross_xy / kept, 0.0, 5 / std::sqrt(double(kept)));
-  EXPECT_NEAR(cross_pv / kept, 0.0, 5 / std::sqrt(double(kept)));
+  // Every pair of components (position with position, with velocity, ...).
+  for (int c = 0; c < 6; ++c)
+    for (int c2 = c + 1; c2 < 6; ++c2)
+      EXPECT_NEAR(cross[c][c2] / kept, 0.0, 5 / std::sqrt(double(kept))) << c << " " << c2;
 }
 
 // A measurement depends only on its key: the same whatever else is observed,
