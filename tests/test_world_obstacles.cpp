@@ -204,6 +204,8 @@ TEST(WorldObstacles, GridQueriesMatchAScanOfEveryObstacle) {
         best_k = k;
       }
     }
+    // The avoidance sum over the same hits, in the same order, bit for bit.
+    ASSERT_EQ(set.avoidance(p, r, 0.75, 0.5), obstacle_avoidance_term(hits, 0.75, 0.5));
     std::vector<int> got;
     for (const ObstacleHit& h : hits) {
       got.push_back(h.index);
@@ -307,25 +309,24 @@ TEST(WorldObstacles, SphereSegmentApproachIsTheClosedForm) {
 
 TEST(WorldObstacles, AvoidanceTermByHand) {
   const ObstacleSet set({sphere(Vec3::Zero(), 1), sphere(Vec3(6, 0, 0), 1)}, 10);
-  std::vector<ObstacleHit> scratch;
   const double r_safe = 0.75, delta = 0.5;
   // 2 m from the first surface: gap 2 - 0.75 = 1.25, dbar^2 = 1.5625 + 0.25.
   // (The second sphere is 2 m away too, on the other side: test it alone.)
   const ObstacleSet one({sphere(Vec3::Zero(), 1)}, 10);
-  Vec3 v = obstacle_avoidance(one, Vec3(3, 0, 0), 10, r_safe, delta, &scratch);
+  Vec3 v = one.avoidance(Vec3(3, 0, 0), 10, r_safe, delta);
   expect_vec_near(v, Vec3(1 / 1.8125, 0, 0), 1e-15);
   // Between two equal spheres: the terms cancel.
-  v = obstacle_avoidance(set, Vec3(3, 0, 0), 10, r_safe, delta, &scratch);
+  v = set.avoidance(Vec3(3, 0, 0), 10, r_safe, delta);
   expect_vec_near(v, Vec3::Zero(), 1e-15);
   // Within r_safe of the surface and inside: the smoothing delta alone.
-  v = obstacle_avoidance(one, Vec3(0, 1.5, 0), 10, r_safe, delta, &scratch);
+  v = one.avoidance(Vec3(0, 1.5, 0), 10, r_safe, delta);
   expect_vec_near(v, Vec3(0, 4, 0), 1e-15);
-  v = obstacle_avoidance(one, Vec3(0, 0, 0.5), 10, r_safe, delta, &scratch);
+  v = one.avoidance(Vec3(0, 0, 0.5), 10, r_safe, delta);
   expect_vec_near(v, Vec3(0, 0, 4), 1e-15);
   // Beyond R_s of the surface: nothing; exactly at R_s: seen (inclusive).
-  v = obstacle_avoidance(one, Vec3(11.5, 0, 0), 10, r_safe, delta, &scratch);
+  v = one.avoidance(Vec3(11.5, 0, 0), 10, r_safe, delta);
   EXPECT_EQ(v, Vec3::Zero());
-  v = obstacle_avoidance(one, Vec3(11, 0, 0), 10, r_safe, delta, &scratch);
+  v = one.avoidance(Vec3(11, 0, 0), 10, r_safe, delta);
   EXPECT_GT(v.x(), 0);
 }
 
@@ -347,10 +348,9 @@ TEST(WorldObstacles, DefaultWeightStopsASheepPushedAtAWallAtFullSpeed) {
   const double dt = 0.06, r_safe = 0.75, delta = 0.5, R_s = 10;
   const auto min_gap = [&](double w_obs) {
     Vec3 p(0, -5, 20), v = Vec3::Zero();
-    std::vector<ObstacleHit> scratch;
     double m = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 500; ++k) {
-      const Vec3 v_ref = Vec3(0, -3, 0) + w_obs * obstacle_avoidance(wall, p, R_s, r_safe, delta, &scratch);
+      const Vec3 v_ref = Vec3(0, -3, 0) + w_obs * wall.avoidance(p, R_s, r_safe, delta);
       const Vec3 a = track_velocity(lim, v_ref, v, dt);
       euler_step(&p, &v, a, dt);
       m = std::min(m, wall.clearance(p, 100));

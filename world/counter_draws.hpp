@@ -6,7 +6,7 @@
 // else was drawn before. Nothing is stored between draws.
 // It is the pattern of StrombomDraws (agents/strombom_sheep.hpp), with two
 // per-stream keys (observer and observed for sensing, agent and an unused 0
-// for wind) and Gaussian draws by Box-Muller. Every draw has a fixed slot j,
+// for wind) and Gaussian draws (polar method). Every draw has a fixed slot j,
 // so a model that stops using one component does not shift the others.
 #include <cmath>
 #include <cstdint>
@@ -25,20 +25,31 @@ class CounterDraws {
             static_cast<std::uint64_t>(step))) {}
 
   // Uniform in [0, 1) from the top 53 bits of slot j.
-  double uniform(std::uint64_t j) const {
-    return static_cast<double>(derive_seed(base_, j) >> 11) * 0x1.0p-53;
-  }
+  double uniform(std::uint64_t j) const { return to_unit(derive_seed(base_, j)); }
 
-  // Two independent standard normals from slots j and j + 1 (Box-Muller).
-  // 1 - u is in (0, 1], so the logarithm is finite.
+  // Two independent standard normals from slot j, by Marsaglia's polar
+  // method: attempt t takes the uniforms of sub-slots (j, 2t) and (j, 2t + 1)
+  // (a stream of its own, apart from uniform()'s) until the point falls in
+  // the unit disc (probability pi / 4 per attempt). Cheaper than Box-Muller
+  // (one logarithm, no sine or cosine) and still a pure function of the keys.
   void normal_pair(std::uint64_t j, double* n0, double* n1) const {
-    const double r = std::sqrt(-2.0 * std::log(1.0 - uniform(j)));
-    const double phi = 2.0 * kPi * uniform(j + 1);
-    *n0 = r * std::cos(phi);
-    *n1 = r * std::sin(phi);
+    const std::uint64_t sub = derive_seed(base_ ^ kNormalSalt, j);
+    for (std::uint64_t t = 0;; ++t) {
+      const double x = 2.0 * to_unit(derive_seed(sub, 2 * t)) - 1.0;
+      const double y = 2.0 * to_unit(derive_seed(sub, 2 * t + 1)) - 1.0;
+      const double s = x * x + y * y;
+      if (s < 1.0 && s > 0.0) {
+        const double f = std::sqrt(-2.0 * std::log(s) / s);
+        *n0 = x * f;
+        *n1 = y * f;
+        return;
+      }
+    }
   }
 
  private:
+  static double to_unit(std::uint64_t x) { return static_cast<double>(x >> 11) * 0x1.0p-53; }
+  static constexpr std::uint64_t kNormalSalt = 0x4e4f524d414c0000ULL;  // "NORMAL"
   std::uint64_t base_;
 };
 

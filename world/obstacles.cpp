@@ -56,7 +56,7 @@ SurfacePoint box_surface(const Obstacle& o, const Vec3& p) {
     closest_local = q.cwiseMax(-h).cwiseMin(h);
     const Vec3 e = q - closest_local;
     sp.distance_m = e.norm();
-    n_local = e / sp.distance_m;
+    n_local = e * (1.0 / sp.distance_m);  // one division, not three
   } else {
     // Inside (or on the surface): the nearest face, lowest axis among ties.
     int a = 0;
@@ -80,16 +80,19 @@ SurfacePoint box_surface(const Obstacle& o, const Vec3& p) {
 SurfacePoint cylinder_surface(const Obstacle& o, const Vec3& p) {
   const double r = o.spec.radius_m, half_h = 0.5 * o.spec.height_m;
   const Vec3 q = p - o.spec.center_m;
-  const double rho = std::hypot(q.x(), q.y());
-  const Vec3 e = rho > 0 ? Vec3(q.x() / rho, q.y() / rho, 0.0) : Vec3::UnitX();
+  // sqrt of the sum, not std::hypot: no overflow is possible at these
+  // magnitudes and hypot costs several times more.
+  const double rho = std::sqrt(q.x() * q.x() + q.y() * q.y());
+  const double inv_rho = 1.0 / rho;  // inf on the axis, then unused
+  const Vec3 e = rho > 0 ? Vec3(q.x() * inv_rho, q.y() * inv_rho, 0.0) : Vec3::UnitX();
   const double zrel = q.z() - half_h;  // from the mid-height
   const double sz = zrel < 0 ? -1.0 : 1.0;
   const double dr = rho - r, dz = std::abs(zrel) - half_h;
   SurfacePoint sp;
   if (dr > 0 || dz > 0) {
     const double a = std::max(dr, 0.0), b = std::max(dz, 0.0);
-    sp.distance_m = std::hypot(a, b);
-    sp.normal = (a * e + Vec3(0, 0, b * sz)) / sp.distance_m;
+    sp.distance_m = std::sqrt(a * a + b * b);
+    sp.normal = (a * e + Vec3(0, 0, b * sz)) * (1.0 / sp.distance_m);
   } else if (dr > dz) {
     sp.distance_m = dr;  // nearer the side than a cap
     sp.normal = e;
@@ -106,7 +109,7 @@ SurfacePoint sphere_surface(const Obstacle& o, const Vec3& p) {
   const double n = q.norm();
   SurfacePoint sp;
   sp.distance_m = n - o.spec.radius_m;
-  sp.normal = n > 0 ? Vec3(q / n) : Vec3::UnitZ();
+  sp.normal = n > 0 ? Vec3(q * (1.0 / n)) : Vec3::UnitZ();
   sp.closest_m = o.spec.center_m + o.spec.radius_m * sp.normal;
   return sp;
 }
@@ -267,11 +270,13 @@ ObstacleSet::ObstacleSet(const std::vector<ObstacleSpec>& specs, double index_ra
     x1 = std::max(x1, o.aabb_max_m.x() + index_radius_m);
     y1 = std::max(y1, o.aabb_max_m.y() + index_radius_m);
   }
-  // Cells a quarter of the radius wide: a cell's list then holds the
-  // obstacles within about 1.35 R of the query, few more than the R-disc's.
-  // Grown when the obstacles are spread so far that the grid would be large.
-  constexpr double kMaxCells = 1 << 18;
-  cell_m_ = std::max(0.25 * index_radius_m, 0.05);
+  // Cells an eighth of the radius wide, and a cell lists an obstacle only
+  // when its bounds come within R of the cell (not of the cell's widened
+  // square): the list then covers the cell's R-neighbourhood, about 1.27
+  // times the area of one query's R-disc. Grown when the obstacles are
+  // spread so far that the grid would be large.
+  constexpr double kMaxCells = 1 << 20;
+  cell_m_ = std::max(0.125 * index_radius_m, 0.05);
   while ((std::floor((x1 - x0) / cell_m_) + 1) * (std::floor((y1 - y0) / cell_m_) + 1) > kMaxCells) cell_m_ *= 2;
   inv_cell_m_ = 1.0 / cell_m_;
   origin_x_m_ = x0;
@@ -290,12 +295,24 @@ ObstacleSet::ObstacleSet(const std::vector<ObstacleSpec>& specs, double index_ra
     *cx1 = coord(o.aabb_max_m.x() + index_radius_m, origin_x_m_, nx_);
     *cy1 = coord(o.aabb_max_m.y() + index_radius_m, origin_y_m_, ny_);
   };
+  // Whether obstacle o's bounds come within R of cell (x, y) in the plane:
+  // a point of the cell within R of o's surface is within R of its bounds.
+  // (1 um of slack for the rounding of cell coordinates: an extra candidate
+  // is only tested, never reported, unless truly within the radius.)
+  const double R2 = (index_radius_m + 1e-6) * (index_radius_m + 1e-6);
+  const auto near_cell = [&](const Obstacle& o, int x, int y) {
+    const double x0 = origin_x_m_ + x * cell_m_, y0 = origin_y_m_ + y * cell_m_;
+    const double ex = std::max({o.aabb_min_m.x() - (x0 + cell_m_), 0.0, x0 - o.aabb_max_m.x()});
+    const double ey = std::max({o.aabb_min_m.y() - (y0 + cell_m_), 0.0, y0 - o.aabb_max_m.y()});
+    return ex * ex + ey * ey <= R2;
+  };
   cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
   for (const Obstacle& o : obs_) {
     int cx0, cy0, cx1, cy1;
     cell_range(o, &cx0, &cy0, &cx1, &cy1);
     for (int y = cy0; y <= cy1; ++y)
-      for (int x = cx0; x <= cx1; ++x) ++cell_start_[static_cast<std::size_t>(y) * nx_ + x + 1];
+      for (int x = cx0; x <= cx1; ++x)
+        if (near_cell(o, x, y)) ++cell_start_[static_cast<std::size_t>(y) * nx_ + x + 1];
   }
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   items_.resize(cell_start_.back());
@@ -304,7 +321,8 @@ ObstacleSet::ObstacleSet(const std::vector<ObstacleSpec>& specs, double index_ra
     int cx0, cy0, cx1, cy1;
     cell_range(obs_[k], &cx0, &cy0, &cx1, &cy1);
     for (int y = cy0; y <= cy1; ++y)
-      for (int x = cx0; x <= cx1; ++x) items_[fill[static_cast<std::size_t>(y) * nx_ + x]++] = k;
+      for (int x = cx0; x <= cx1; ++x)
+        if (near_cell(obs_[k], x, y)) items_[fill[static_cast<std::size_t>(y) * nx_ + x]++] = k;
   }
 }
 
@@ -329,22 +347,36 @@ void ObstacleSet::candidates(const Vec3& p, const int** begin, const int** end) 
   *end = items_.data() + cell_start_[c + 1];
 }
 
-void ObstacleSet::nearest(const Vec3& p_m, double radius_m, std::vector<ObstacleHit>* out) const {
-  out->clear();
+template <class F>
+void ObstacleSet::for_each_within(const Vec3& p_m, double radius_m, F&& f) const {
   const double r2 = radius_m * radius_m;
   const auto visit = [&](int k) {
     const Obstacle& o = obs_[k];
     if (radius_m >= 0 && aabb_distance2(p_m, o.aabb_min_m, o.aabb_max_m) > r2) return;
     const SurfacePoint sp = obstacle_surface(o, p_m);
-    if (sp.distance_m <= radius_m) out->push_back({k, sp});
+    if (sp.distance_m <= radius_m) f(k, sp);
   };
   if (indexed(radius_m)) {
     const int *b, *e;
     candidates(p_m, &b, &e);
-    for (const int* it = b; it != e; ++it) visit(*it);
+    for (const int* it = b; it != e; ++it) visit(*it);  // lists are in index order
   } else {
     for (int k = 0; k < size(); ++k) visit(k);
   }
+}
+
+void ObstacleSet::nearest(const Vec3& p_m, double radius_m, std::vector<ObstacleHit>* out) const {
+  out->clear();
+  for_each_within(p_m, radius_m, [&](int k, const SurfacePoint& sp) { out->push_back({k, sp}); });
+}
+
+Vec3 ObstacleSet::avoidance(const Vec3& p_m, double sensing_radius_m, double r_safe_m,
+                            double delta_m) const {
+  Vec3 v = Vec3::Zero();
+  for_each_within(p_m, sensing_radius_m, [&](int, const SurfacePoint& sp) {
+    v += avoidance_contribution(sp, r_safe_m, delta_m);
+  });
+  return v;
 }
 
 int ObstacleSet::first_within(const Vec3& p_m, double radius_m) const {
@@ -424,20 +456,16 @@ SegmentApproach ObstacleSet::segment_clearance(const Vec3& p0_m, const Vec3& p1_
   return best;
 }
 
+Vec3 avoidance_contribution(const SurfacePoint& sp, double r_safe_m, double delta_m) {
+  const double gap = std::max(sp.distance_m - r_safe_m, 0.0);
+  return sp.normal * (1.0 / (gap * gap + delta_m * delta_m));
+}
+
 Vec3 obstacle_avoidance_term(const std::vector<ObstacleHit>& hits, double r_safe_m,
                              double delta_m) {
   Vec3 v = Vec3::Zero();
-  for (const ObstacleHit& h : hits) {
-    const double gap = std::max(h.surface.distance_m - r_safe_m, 0.0);
-    v += h.surface.normal / (gap * gap + delta_m * delta_m);
-  }
+  for (const ObstacleHit& h : hits) v += avoidance_contribution(h.surface, r_safe_m, delta_m);
   return v;
-}
-
-Vec3 obstacle_avoidance(const ObstacleSet& set, const Vec3& p_m, double sensing_radius_m,
-                        double r_safe_m, double delta_m, std::vector<ObstacleHit>* scratch) {
-  set.nearest(p_m, sensing_radius_m, scratch);
-  return obstacle_avoidance_term(*scratch, r_safe_m, delta_m);
 }
 
 }  // namespace skyherd

@@ -128,10 +128,18 @@ class ObstacleSet {
   SegmentApproach segment_clearance(const Vec3& p0_m, const Vec3& p1_m, double max_m,
                                     int* index_out = nullptr) const;
 
+  // The sheep's avoidance term v_obs at p (below): the same sum as
+  // obstacle_avoidance_term over nearest(p, sensing_radius_m), in the same
+  // order, without materialising the hits.
+  Vec3 avoidance(const Vec3& p_m, double sensing_radius_m, double r_safe_m, double delta_m) const;
+
   // Memory held by the grid index, in bytes (for docs/world.md's figures).
   std::size_t index_bytes() const;
 
  private:
+  // f(k, surface) for every obstacle within radius_m of p, by index.
+  template <class F>
+  void for_each_within(const Vec3& p_m, double radius_m, F&& f) const;
   // The candidate obstacles for a query at p of radius <= index_radius_m:
   // a pointer range into items_ (empty outside the grid).
   void candidates(const Vec3& p_m, const int** begin, const int** end) const;
@@ -139,10 +147,10 @@ class ObstacleSet {
 
   std::vector<Obstacle> obs_;
   double index_radius_m_ = 0;
-  // Uniform grid over the ground plane (x, y): cell c lists every obstacle
-  // whose bounds, widened by index_radius_m, overlap the cell, in index
-  // order, so one cell answers any query of radius <= index_radius_m from a
-  // point in it.
+  // Uniform grid over the ground plane (x, y), cells R/8 wide: cell c lists
+  // every obstacle whose bounds come within index_radius_m of the cell, in
+  // index order, so one cell answers any query of radius <= index_radius_m
+  // from a point in it.
   double cell_m_ = 1, inv_cell_m_ = 1;
   double origin_x_m_ = 0, origin_y_m_ = 0;
   int nx_ = 0, ny_ = 0;
@@ -157,13 +165,12 @@ class ObstacleSet {
 // sheep's centre to the surface: the separation term's inflated smoothed
 // distance applied to the obstacle's surface, which has no safety radius of
 // its own. Unweighted [1/m^2]; the sheep model adds w_obs v_obs to v_ref.
-// Summed in the hits' order (by obstacle index).
+// Summed in the hits' order (by obstacle index). ObstacleSet::avoidance
+// gives the same from the set directly.
 Vec3 obstacle_avoidance_term(const std::vector<ObstacleHit>& hits, double r_safe_m,
                              double delta_m);
-// The same from the set: the hits within sensing_radius_m of p, found into
-// *scratch (reused).
-Vec3 obstacle_avoidance(const ObstacleSet& set, const Vec3& p_m, double sensing_radius_m,
-                        double r_safe_m, double delta_m, std::vector<ObstacleHit>* scratch);
+// One obstacle's term n / dbar^2.
+Vec3 avoidance_contribution(const SurfacePoint& sp, double r_safe_m, double delta_m);
 
 // The scenario's parameters of the avoidance term (`sheep.model.w_obs`).
 struct ObstacleAvoidanceParams {

@@ -102,7 +102,7 @@ struct SensedAgent {
 // m, from its true state there: false if it is dropped (a uniform draw below
 // the dropout), else *out gets the state plus noise (a component whose
 // noise is 0 keeps its true value, bit for bit). Draw slots: 0 the dropout;
-// 1-6 three Box-Muller pairs giving the position's x, y, z and the
+// the normal pairs of slots 1, 3, 5 give the position's x, y, z and the
 // velocity's x, y, z in that order, fixed whatever is switched on. Pure:
 // the same arguments give the same bits.
 bool sense_agent(const SensingSpec& s, std::uint64_t seed, ObserverKind kind, int observer,

@@ -14,15 +14,17 @@ namespace {
 bool finite3(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
 // 1 - e^-b (1 + b + b^2/2) = e^-b sum_{n>=3} b^n / n!, without the
-// cancellation of the left side for small b (it is ~ b^3/6).
+// cancellation of the left side for small b (it is ~ b^3/6): below b = 0.5
+// the series, b^3/6 (1 + b/4 (1 + b/5 (...))) to its 17th term (the next
+// is below 1e-17 of the sum), in Horner form without divisions.
 double one_minus_exp_poly2(double b) {
   if (b >= 0.5) return 1.0 - std::exp(-b) * (1.0 + b + 0.5 * b * b);
-  double term = b * b * b / 6.0, sum = 0;
-  for (int n = 3; n < 40 && term > 1e-18 * sum; ++n) {
-    sum += term;
-    term *= b / (n + 1);
-  }
-  return std::exp(-b) * sum;
+  static constexpr double inv[] = {1.0 / 4,  1.0 / 5,  1.0 / 6,  1.0 / 7,  1.0 / 8,
+                                   1.0 / 9,  1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13,
+                                   1.0 / 14, 1.0 / 15, 1.0 / 16, 1.0 / 17, 1.0 / 18};
+  double h = 1.0;
+  for (int k = 14; k >= 0; --k) h = 1.0 + b * inv[k] * h;
+  return std::exp(-b) * (b * b * b / 6.0) * h;
 }
 
 }  // namespace
@@ -87,16 +89,18 @@ void turbulence_axes(const Vec3& mean_mps, Vec3* e_u, Vec3* e_v, Vec3* e_w) {
   *e_w = Vec3::UnitZ();
 }
 
-FirstOrderStep dryden_u_step(double a) {
+namespace {
+
+// The steps from e = e^-a and m = 1 - e^-2a, shared by u and v (same L).
+FirstOrderStep u_step_from(double e, double m) {
   FirstOrderStep s;
-  s.phi = std::exp(-a);
-  s.q = std::sqrt(-std::expm1(-2.0 * a));
+  s.phi = e;
+  s.q = std::sqrt(m);
   return s;
 }
 
-SecondOrderStep dryden_vw_step(double a) {
+SecondOrderStep vw_step_from(double a, double e, double m) {
   SecondOrderStep s;
-  const double e = std::exp(-a);
   s.phi[0][0] = e * (1 + a);
   s.phi[0][1] = e * a;
   s.phi[1][0] = -e * a;
@@ -106,11 +110,19 @@ SecondOrderStep dryden_vw_step(double a) {
   const double b = 2 * a, eb = e * e;
   const double q11 = one_minus_exp_poly2(b);
   const double q12 = 0.5 * b * b * eb;
-  const double q22 = -std::expm1(-b) + eb * (b - 0.5 * b * b);
+  const double q22 = m + eb * (b - 0.5 * b * b);
   s.l11 = std::sqrt(q11);
   s.l21 = s.l11 > 0 ? q12 / s.l11 : 0.0;
   s.l22 = std::sqrt(std::max(q22 - s.l21 * s.l21, 0.0));
   return s;
+}
+
+}  // namespace
+
+FirstOrderStep dryden_u_step(double a) { return u_step_from(std::exp(-a), -std::expm1(-2.0 * a)); }
+
+SecondOrderStep dryden_vw_step(double a) {
+  return vw_step_from(a, std::exp(-a), -std::expm1(-2.0 * a));
 }
 
 WindField::WindField(const WindSpec& spec, double dt_s, std::uint64_t seed, int n_agents)
@@ -155,9 +167,12 @@ void WindField::advance(int agent, std::int64_t step, const Vec3& p_m, const Vec
   if (!spec_.turbulence) return;
   const DrydenParams d = dryden_low_altitude(p_m.z(), spec_.dryden.w20_mps);
   const double V = std::max(v_air_mps.norm(), spec_.dryden.min_airspeed_mps);
-  const FirstOrderStep fu = dryden_u_step(V * dt_s_ / d.L_u_m);
-  const SecondOrderStep fv = dryden_vw_step(V * dt_s_ / d.L_v_m);
-  const SecondOrderStep fw = dryden_vw_step(V * dt_s_ / d.L_w_m);
+  // L_u = L_v: one step size, one pair of exponentials for both.
+  const double a_uv = V * dt_s_ / d.L_u_m, a_w = V * dt_s_ / d.L_w_m;
+  const double e_uv = std::exp(-a_uv), m_uv = -std::expm1(-2.0 * a_uv);
+  const FirstOrderStep fu = u_step_from(e_uv, m_uv);
+  const SecondOrderStep fv = vw_step_from(a_uv, e_uv, m_uv);
+  const SecondOrderStep fw = vw_step_from(a_w, std::exp(-a_w), -std::expm1(-2.0 * a_w));
   const CounterDraws draws(seed_, kWindStream, static_cast<std::uint64_t>(agent), 0, step);
   double n[6];
   draws.normal_pair(0, &n[0], &n[1]);
