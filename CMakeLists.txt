@@ -54,6 +54,6 @@ add_subdirectory(tests)
 if(SKYHERD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(SKYHERD_FUZZ)
-  add_subdirectory(fuzz)
-endif()
+# The fuzz targets: libFuzzer binaries with SKYHERD_FUZZ, else corpus replays
+# registered as tests (fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

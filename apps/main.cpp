@@ -22,6 +22,7 @@
 #include "core/errors.hpp"
 #include "core/file_io.hpp"
 #include "core/number_format.hpp"
+#include "core/number_parse.hpp"
 #include "render/render_error.hpp"
 #include "scenarios/scenario_io.hpp"
 
@@ -30,7 +31,7 @@ namespace {
 struct RunArgs {
   std::string scenario;
   std::string out;
-  std::string seed;  // checked by strict_seed
+  std::string seed;  // checked by seed_problem
   std::vector<std::string> sets;
   std::optional<double> explain_at;
   bool video = false;
@@ -46,23 +47,15 @@ constexpr int kWriteFailed = 5;
 // A usage error or bad input.
 constexpr int kBadInput = 2;
 
-// --seed: decimal digits only, 0 to 2^64 - 1 (no sign, no hex, not empty).
-// A local check until core/errors.hpp's parse_seed lands (the scenarios
-// work); then this should call it, so that --seed and `seed:` agree.
-std::optional<std::uint64_t> strict_seed(const std::string& text) {
-  if (text.empty() || text.size() > 20) return std::nullopt;
-  std::uint64_t v = 0;
-  for (const char c : text) {
-    if (c < '0' || c > '9') return std::nullopt;
-    const std::uint64_t d = static_cast<std::uint64_t>(c - '0');
-    if (v > (UINT64_MAX - d) / 10) return std::nullopt;
-    v = v * 10 + d;
-  }
-  return v;
-}
-
+// --seed is checked by the same rule as the scenario's `seed:` (core's
+// parse_seed): a usage error (exit 2) before anything is read.
 std::string seed_problem(const std::string& text) {
-  return strict_seed(text) ? "" : "'" + text + "' is not a seed (an integer from 0 to 18446744073709551615)";
+  try {
+    skyherd::parse_seed(text);
+    return "";
+  } catch (const skyherd::InputError&) {
+    return "'" + text + "' is not a seed (" + skyherd::kSeedAllowed + ")";
+  }
 }
 
 int do_run(const RunArgs& args) {
@@ -71,7 +64,7 @@ int do_run(const RunArgs& args) {
   // render.* keys go into the scenario like the others (its render: block,
   // written to DIR/scenario.yaml, so `skyherd render DIR` renders the same).
   std::vector<std::string> overrides = args.sets;
-  if (!args.seed.empty()) overrides.push_back("seed=" + std::to_string(*strict_seed(args.seed)));
+  if (!args.seed.empty()) overrides.push_back("seed=" + std::to_string(skyherd::parse_seed(args.seed)));
   if (args.explain_at) overrides.push_back("navigator.explain_at=" + skyherd::format_number(*args.explain_at));
   const skyherd::Scenario s = skyherd::load_scenario(args.scenario, overrides);
   skyherd::RunOptions opt;
