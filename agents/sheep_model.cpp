@@ -286,6 +286,25 @@ namespace {
 struct Acc {
   double px = 0, py = 0, pz = 0, vx = 0, vy = 0, vz = 0, sx = 0, sy = 0, sz = 0;
   double near2 = std::numeric_limits<double>::infinity();
+
+  // One partner: its position and velocity, the repulsion it adds (a - b is
+  // a + (-b) in IEEE arithmetic, so the partner side passes -r and gets the
+  // same bits) and the pair's squared distance.
+  void add(double pjx, double pjy, double pjz, double vjx, double vjy, double vjz, double rx,
+           double ry, double rz, double d2) {
+    px += pjx;
+    py += pjy;
+    pz += pjz;
+    vx += vjx;
+    vy += vjy;
+    vz += vjz;
+    sx += rx;
+    sy += ry;
+    sz += rz;
+    near2 = std::min(near2, d2);
+  }
+  // Another run's sums, in the same component order.
+  void add(const Acc& o) { add(o.px, o.py, o.pz, o.vx, o.vy, o.vz, o.sx, o.sy, o.sz, o.near2); }
 };
 
 // The repulsion of a pair along (dx, dy, dz) with weight w; zero for
@@ -350,18 +369,7 @@ void SheepModel::accumulate(int ri, int c) {
     const int j = nj[k];
     double rx, ry, rz;
     pair_repulsion(nd2[k], nw[k], pix - x[j], piy - y[j], piz - z[j], &rx, &ry, &rz);
-    {
-      s.px += x[j];
-      s.py += y[j];
-      s.pz += z[j];
-      s.vx += vx[j];
-      s.vy += vy[j];
-      s.vz += vz[j];
-      s.sx += rx;
-      s.sy += ry;
-      s.sz += rz;
-      s.near2 = std::min(s.near2, nd2[k]);
-    }
+    s.add(x[j], y[j], z[j], vx[j], vy[j], vz[j], rx, ry, rz, nd2[k]);
     if (want[j]) give(j, k, rx, ry, rz);
   }
   if (c == 0) return;
@@ -420,16 +428,7 @@ void SheepModel::sum_one_sheep(int i, int n) {
     const int j = nj[k];
     double rx, ry, rz;
     pair_repulsion(nd2[k], nw[k], x[j] - pix, y[j] - piy, z[j] - piz, &rx, &ry, &rz);
-    t.px += x[j];
-    t.py += y[j];
-    t.pz += z[j];
-    t.vx += vx[j];
-    t.vy += vy[j];
-    t.vz += vz[j];
-    t.sx -= rx;
-    t.sy -= ry;
-    t.sz -= rz;
-    t.near2 = std::min(t.near2, nd2[k]);
+    t.add(x[j], y[j], z[j], vx[j], vy[j], vz[j], -rx, -ry, -rz, nd2[k]);
   }
   Sums& out = rsums_[i];
   out.count = c_before;
@@ -440,27 +439,9 @@ void SheepModel::sum_one_sheep(int i, int n) {
       const int j = nj[k];
       double rx, ry, rz;
       pair_repulsion(nd2[k], nw[k], pix - x[j], piy - y[j], piz - z[j], &rx, &ry, &rz);
-      s.px += x[j];
-      s.py += y[j];
-      s.pz += z[j];
-      s.vx += vx[j];
-      s.vy += vy[j];
-      s.vz += vz[j];
-      s.sx += rx;
-      s.sy += ry;
-      s.sz += rz;
-      s.near2 = std::min(s.near2, nd2[k]);
+      s.add(x[j], y[j], z[j], vx[j], vy[j], vz[j], rx, ry, rz, nd2[k]);
     }
-    t.px += s.px;
-    t.py += s.py;
-    t.pz += s.pz;
-    t.vx += s.vx;
-    t.vy += s.vy;
-    t.vz += s.vz;
-    t.sx += s.sx;
-    t.sy += s.sy;
-    t.sz += s.sz;
-    t.near2 = std::min(t.near2, s.near2);
+    t.add(s);
     out.count += c - c_before;
   }
   out.p = Vec3(t.px, t.py, t.pz);

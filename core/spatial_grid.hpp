@@ -78,7 +78,15 @@ class SpatialGrid {
   std::vector<int> order_;       // point indices sorted by cell, then index
   std::vector<int> cell_of_;     // per point
   std::vector<int> fill_;        // scratch of build
-  mutable std::vector<std::uint8_t> cell_flag_;  // scratch of for_each_point_partners
+  // cell_flag_[c]: cell c holds a flagged point (every cell when flag is
+  // null); a cell pair without one is skipped whole by the partner walks.
+  void flag_cells(const std::uint8_t* flag) const {
+    cell_flag_.assign(n_cells(), flag ? 0 : 1);
+    if (flag)
+      for (int i = 0; i < n_; ++i)
+        if (flag[i]) cell_flag_[cell_of_[i]] = 1;
+  }
+  mutable std::vector<std::uint8_t> cell_flag_;  // scratch of the partner walks
   mutable std::vector<int> partners_;            // scratch of for_each_point_partners
 };
 
@@ -111,12 +119,7 @@ void SpatialGrid::for_each_within(const Vec3& q, double r, F&& f) const {
 template <class F>
 void SpatialGrid::for_each_point_partners(const std::uint8_t* flag, F&& f) const {
   if (n_ < 2) return;
-  const int n_cells = dims_[0] * dims_[1] * dims_[2];
-  // Cells holding a flagged point; a cell pair without one is skipped whole.
-  cell_flag_.assign(n_cells, flag ? 0 : 1);
-  if (flag)
-    for (int i = 0; i < n_; ++i)
-      if (flag[i]) cell_flag_[cell_of_[i]] = 1;
+  flag_cells(flag);
   // Half of the 26 neighbour offsets (those after (0,0,0) in z, y, x order):
   // with the cell itself they reach every pair of adjacent cells once.
   static constexpr int kHalf[13][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0},  {-1, -1, 1},
@@ -154,11 +157,7 @@ void SpatialGrid::for_each_point_partners(const std::uint8_t* flag, F&& f) const
 template <class F>
 void SpatialGrid::for_each_rank_partner_ranges(const std::uint8_t* flag, F&& f) const {
   if (n_ < 2) return;
-  const int n_cells = dims_[0] * dims_[1] * dims_[2];
-  cell_flag_.assign(n_cells, flag ? 0 : 1);
-  if (flag)
-    for (int i = 0; i < n_; ++i)
-      if (flag[i]) cell_flag_[cell_of_[i]] = 1;
+  flag_cells(flag);
   const int nx = dims_[0], ny = dims_[1], nz = dims_[2];
   // The half stencil of for_each_point_partners, whose offsets run in
   // increasing cell index: the cell's successor in x, then four rows of
