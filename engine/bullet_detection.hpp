@@ -4,6 +4,7 @@
 // are defined and read in one place (docs/engine.md, "Contact definition").
 #include <btBulletCollisionCommon.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "engine/physics_world.hpp"  // Contact, kGround
@@ -35,6 +36,20 @@ ATTRIBUTE_ALIGNED16(class) GroundShape : public btStaticPlaneShape {
   }
   btScalar getContactBreakingThreshold(btScalar) const override { return 0; }
 };
+
+// The collision configuration's memory pools, sized for n agents. Bullet's
+// defaults (4,096 manifolds and 4,096 algorithms) are allocated and written
+// through at construction: a few megabytes of page faults that were most of
+// a one-step run's time (docs/performance.md, "Start-up"). Beyond a pool,
+// Bullet allocates each manifold or algorithm from the heap, so the pool
+// size changes where they live, never which pairs or contacts are found.
+inline btDefaultCollisionConstructionInfo collision_pools(int n_agents) {
+  btDefaultCollisionConstructionInfo info;
+  const int pool = std::min(4096, 2 * std::max(n_agents, 0) + 16);
+  info.m_defaultMaxPersistentManifoldPoolSize = pool;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = pool;
+  return info;
+}
 
 // Adds agents 0..n-1 (spheres at the positions their transforms already hold)
 // as detection-only objects, and the ground as a static sleeping one.

@@ -27,7 +27,8 @@ struct ContactQuery::Impl {
 
   void populate();
 
-  Impl(double r, int n_agents) : r_indiv(r), n(n_agents), sphere(r) {}
+  Impl(double r, int n_agents)
+      : r_indiv(r), n(n_agents), collision_config(engine_detail::collision_pools(n_agents)), sphere(r) {}
 };
 
 // Detection-only objects, as in PhysicsWorld's detection mode, at the

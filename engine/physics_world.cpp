@@ -65,7 +65,11 @@ struct PhysicsWorld::Impl {
 
   std::vector<Contact> contacts;
 
-  explicit Impl(const EngineConfig& c) : cfg(c), n_agents(c.n_sheep + 1), sphere(c.r_indiv_m) {}
+  explicit Impl(const EngineConfig& c)
+      : cfg(c),
+        n_agents(c.n_sheep + 1),
+        collision_config(engine_detail::collision_pools(n_agents)),
+        sphere(c.r_indiv_m) {}
 
   void build_detection_world(const WorldState& s);
   void build_bounce_world(const WorldState& s);

@@ -108,48 +108,6 @@ Rgba sheep_color(int cluster) {
 Rgba navigator_color() { return kNavigator; }
 Rgba background_color() { return kBackground; }
 
-Eigen::Matrix4d Camera::view() const {
-  const Vec3 f = (target_m - eye_m).normalized();
-  Vec3 s = f.cross(up);
-  if (s.norm() < 1e-9) s = f.cross(Vec3::UnitY());
-  s.normalize();
-  const Vec3 u = s.cross(f);
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<1, 3>(0, 0) = s.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -s.dot(eye_m);
-  m(1, 3) = -u.dot(eye_m);
-  m(2, 3) = f.dot(eye_m);
-  return m;
-}
-
-Eigen::Matrix4d Camera::projection() const {
-  const double t = 1.0 / std::tan(rad(fov_y_deg) / 2);
-  const double aspect = static_cast<double>(width) / height;
-  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
-  p(0, 0) = t / aspect;
-  p(1, 1) = t;
-  p(2, 2) = (far_m + near_m) / (near_m - far_m);
-  p(2, 3) = 2 * far_m * near_m / (near_m - far_m);
-  p(3, 2) = -1;
-  return p;
-}
-
-bool Camera::project(const Vec3& p, double* x_px, double* y_px) const {
-  const Eigen::Vector4d c = projection() * view() * Eigen::Vector4d(p.x(), p.y(), p.z(), 1);
-  if (c.w() <= 0) return false;
-  *x_px = (c.x() / c.w() * 0.5 + 0.5) * width;
-  *y_px = (0.5 - c.y() / c.w() * 0.5) * height;
-  return true;
-}
-
-double Camera::depth(const Vec3& p) const { return (p - eye_m).dot((target_m - eye_m).normalized()); }
-
-double Camera::pixels_per_metre(double depth_m) const {
-  return height / (2 * std::tan(rad(fov_y_deg) / 2) * std::max(depth_m, 1e-9));
-}
-
 SceneFraming make_framing(const SceneInfo& info, const RenderSettings& rs, const FrameData& first) {
   Vec3 lo = info.goal_m - Vec3::Constant(info.goal_radius_m), hi = info.goal_m + Vec3::Constant(info.goal_radius_m);
   for (const Vec3& p : first.p_m) {

@@ -122,9 +122,17 @@ std::string read_input_file(const std::string& file, const Loc& at, const std::s
     fail(at, key, shown_path + " is " + std::to_string(st.st_size) + " bytes, too large", allowed);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(at, key, "cannot open " + shown_path + ": " + std::strerror(errno), allowed);
-  std::string text(kMaxInputBytes + 1, '\0');  // a file that grew since stat is cut and refused
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // Read in chunks up to one byte past the limit, so that a file that grew
+  // since stat is cut and refused; a buffer of the whole limit up front
+  // would zero 16 MiB for every few-kilobyte scenario (most of a one-step
+  // run's start-up time).
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxInputBytes && in) {
+    const std::size_t want = std::min(sizeof chunk, kMaxInputBytes + 1 - text.size());
+    in.read(chunk, static_cast<std::streamsize>(want));
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) fail(at, key, "read error on " + shown_path + ": " + std::strerror(errno), allowed);
   if (text.size() > kMaxInputBytes) fail(at, key, shown_path + " is larger than 16 MiB", allowed);
   return text;
