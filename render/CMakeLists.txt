@@ -14,7 +14,11 @@ add_library(skyherd_osmesa MODULE osmesa_backend.cpp osmesa_module.cpp font.cpp 
 set_target_properties(skyherd_osmesa PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(skyherd_osmesa PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(skyherd_osmesa PRIVATE PkgConfig::OSMESA Eigen3::Eigen)
-target_link_options(skyherd_osmesa PRIVATE -Wl,--no-undefined)
+# Every symbol resolved at link time, not at the first frame; except under
+# clang's sanitizers, whose runtime is linked into the executable only.
+if(NOT SKYHERD_FUZZ)
+  target_link_options(skyherd_osmesa PRIVATE -Wl,--no-undefined)
+endif()
 install(TARGETS skyherd_osmesa LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/skyherd)
 
 add_library(skyherd_render STATIC

@@ -22,11 +22,19 @@ if ! command -v "$CLANG" >/dev/null || ! dpkg-query -W -f='${Status}' libclang-r
   $SUDO apt-get install -y -qq --no-install-recommends clang-14 libclang-rt-14-dev >&2
 fi
 
-LAUNCHER=()
-command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CLANG" \
-  -DSKYHERD_FUZZ=ON -DSKYHERD_BUILD_BENCH=OFF "${LAUNCHER[@]}" >/dev/null
-cmake --build build-fuzz -j2 --target "${TARGETS[@]}"
+# SKYHERD_FUZZ_DEPS_ONLY=1: install clang and its runtime, nothing else.
+if [ "${SKYHERD_FUZZ_DEPS_ONLY:-0}" = 1 ]; then exit 0; fi
+
+# build-fuzz/ is configured once; scripts/test.sh builds all of it (its
+# sanitizer suite runs there) and then calls this script, which finds the
+# targets up to date.
+if [ ! -f build-fuzz/CMakeCache.txt ]; then
+  LAUNCHER=()
+  command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CLANG" \
+    -DSKYHERD_FUZZ=ON -DSKYHERD_BUILD_BENCH=OFF "${LAUNCHER[@]}" >/dev/null
+fi
+cmake --build build-fuzz -j "$(nproc)" --target "${TARGETS[@]}"
 
 # Seed corpora: the committed fuzz/corpus/TARGET/ plus the shipped scenarios
 # and sweeps; new inputs libFuzzer finds go to build-fuzz/corpus/TARGET/.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick start 2: installs what is missing, builds, and runs the whole test
-# suite, then the same suite under AddressSanitizer + UBSan (build-asan/).
+# suite, then the same suite under AddressSanitizer + UBSan and a short fuzz
+# run (build-fuzz/, clang).
 # Set SKYHERD_SKIP_SANITIZE=1 to run only the optimised configuration.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,8 +15,16 @@ else
   echo "test.sh: Slurm test skipped (needs root; SKYHERD_SKIP_SLURM=${SKYHERD_SKIP_SLURM:-0})"
 fi
 if [ "${SKYHERD_SKIP_SANITIZE:-0}" != 1 ]; then
-  scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYHERD_SANITIZE=ON -DSKYHERD_BUILD_BENCH=OFF
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  # One sanitizer build serves the suite and the fuzzers: clang 14 with
+  # AddressSanitizer + UBSan and libFuzzer's coverage (SKYHERD_FUZZ=ON,
+  # docs/fuzzing.md), in build-fuzz/. The suite runs under the sanitizers,
+  # then each fuzz target searches from its corpus for SKYHERD_FUZZ_SECONDS
+  # (default 40; scripts/fuzz.sh SECONDS runs longer).
+  SKYHERD_FUZZ_DEPS_ONLY=1 scripts/fuzz.sh
+  scripts/build.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DSKYHERD_FUZZ=ON -DSKYHERD_BUILD_BENCH=OFF
+  (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      LSAN_OPTIONS=suppressions="$PWD/../scripts/lsan.supp" \
      ctest --output-on-failure -j "$(nproc)")
+  scripts/fuzz.sh "${SKYHERD_FUZZ_SECONDS:-40}"
 fi

@@ -790,8 +790,9 @@ TEST(AuditBruteForce, ClosestApproachAgreesWithDenseSampling) {
     EXPECT_LE(pm.min_distance_m, d + 1e-12);
     EXPECT_GT(pm.min_distance_m, d - 0.02);
   }
-  for (const auto& [key, d] : dense)
+  for (const auto& [pair_key, d] : dense)
     if (d < 2 * c.r_safe_m - 0.02) {
+      const auto key = pair_key;  // C++17 lambdas cannot capture a structured binding (clang refuses)
       const bool listed = std::any_of(r.closest_pairs.begin(), r.closest_pairs.end(), [&](const PairMinimum& pm) {
         return pm.a == key.first && pm.b == key.second;
       });
