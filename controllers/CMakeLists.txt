@@ -6,4 +6,5 @@ add_library(skyherd_controllers STATIC
   dwa/candidates.cpp dwa/rollout.cpp dwa/worker_pool.cpp dwa/planner.cpp
   dwa/critic.cpp dwa/critics.cpp dwa/velocity_critic.cpp dwa/position_critic.cpp
   dwa/observation_critic.cpp dwa/split_critic.cpp dwa/safety_critics.cpp)
-target_link_libraries(skyherd_controllers PUBLIC skyherd_agents Threads::Threads)
+add_subdirectory(external)
+target_link_libraries(skyherd_controllers PUBLIC skyherd_agents skyherd_external_navigators Threads::Threads)

@@ -1,6 +1,7 @@
 #include "agents/strombom_sheep.hpp"
 #include "controllers/centroid_navigator.hpp"
 #include "controllers/dwa_navigator.hpp"
+#include "controllers/external/external_navigators.hpp"
 #include "controllers/farthest_navigator.hpp"
 #include "controllers/idle_navigator.hpp"
 #include "controllers/navigator.hpp"
@@ -32,6 +33,10 @@ std::unique_ptr<Navigator> make_navigator(const Scenario& s) {
       return std::make_unique<FarthestNavigator>(nav.farthest, law);
     case NavigatorType::Outmost:
       return std::make_unique<OutmostNavigator>(nav.outmost, law);
+    case NavigatorType::Python:
+      return make_python_navigator(s);
+    case NavigatorType::Plugin:
+      return make_plugin_navigator(s);
   }
   return nullptr;
 }

@@ -4,6 +4,7 @@
 // Units are in the field names; docs/parameters.md gives every default and
 // its reason.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -132,7 +133,43 @@ struct OutmostParams {
   double avoidance_m3ps = 0;      // k of the overlap avoidance k sum (x - x_j) / |x - x_j|^3
 };
 
-enum class NavigatorType { Idle, Strombom, Dwa, Centroid, Farthest, Outmost };
+// Python: a class in a .py file (navigator.python.*, docs/python.md); Plugin: a
+// shared library with the C entry point of docs/plugins.md (navigator.plugin.*).
+// Both are built outside the core (controllers/external/).
+enum class NavigatorType { Idle, Strombom, Dwa, Centroid, Farthest, Outmost, Python, Plugin };
+
+// One parameter of a user's controller (navigator.python.params,
+// navigator.plugin.params): a scalar or a list of numbers, typed as the
+// scenario writes it (3 is an integer, 3.0 a number, "3" a string).
+struct ControllerParam {
+  enum class Type { Bool, Int, Number, String, NumberList };
+  Type type = Type::Number;
+  bool b = false;
+  std::int64_t i = 0;
+  double x = 0;
+  std::string s;
+  std::vector<double> list;
+
+  bool operator==(const ControllerParam& o) const {
+    return type == o.type && b == o.b && i == o.i && x == o.x && s == o.s && list == o.list;
+  }
+};
+// By name (names are identifiers), handed to the controller in this order.
+using ControllerParams = std::map<std::string, ControllerParam>;
+
+// navigator.type python: Class(params, scenario_info) from a .py file, called
+// as act(obs) once per step (docs/python.md).
+struct PythonNavigatorSpec {
+  std::string module_path;  // absolute once loaded (relative paths resolved against the scenario file)
+  std::string class_name;
+  ControllerParams params;
+};
+
+// navigator.type plugin: a shared library (docs/plugins.md).
+struct PluginNavigatorSpec {
+  std::string path;  // absolute once loaded, as module_path
+  ControllerParams params;
+};
 
 // The sheep model the DWA navigator predicts with: `same` as the world's
 // (sheep.model.type), or another type with the same parameters (a deliberate
@@ -151,6 +188,8 @@ struct NavigatorSpec {
   OutmostParams outmost;
   DwaParams dwa;
   InternalModelType internal_model = InternalModelType::Same;  // dwa only
+  PythonNavigatorSpec python;
+  PluginNavigatorSpec plugin;
 };
 
 enum class ContactResponse { None, Bounce };

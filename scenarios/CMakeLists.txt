@@ -8,6 +8,7 @@ add_library(skyherd_scenarios STATIC
   yaml_loader.cpp
   yaml_writer.cpp
   checks.cpp
+  controller_keys.cpp
   placement.cpp
   sweep_io.cpp)
 target_link_libraries(skyherd_scenarios PUBLIC skyherd_core PRIVATE yaml-cpp)

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <climits>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <type_traits>
 
 namespace skyherd::schema {
@@ -18,6 +20,8 @@ Value to_value(const Vec3& x) { return x; }
 Value to_value(const std::vector<Vec3>& x) { return x; }
 Value to_value(const std::vector<ClusterSpec>& x) { return x; }
 Value to_value(const std::vector<double>& x) { return x; }
+Value to_value(const std::string& x) { return x; }
+Value to_value(const ControllerParams& x) { return x; }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 Value to_value(E x) {
   return EnumValue{static_cast<int>(x)};
@@ -33,6 +37,8 @@ void from_value(const Value& v, std::vector<ClusterSpec>* x) {
   *x = std::get<std::vector<ClusterSpec>>(v);
 }
 void from_value(const Value& v, std::vector<double>* x) { *x = std::get<std::vector<double>>(v); }
+void from_value(const Value& v, std::string* x) { *x = std::get<std::string>(v); }
+void from_value(const Value& v, ControllerParams* x) { *x = std::get<ControllerParams>(v); }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 void from_value(const Value& v, E* x) {
   *x = static_cast<E>(std::get<EnumValue>(v).value);
@@ -114,6 +120,22 @@ Entry vec3(std::string path, std::string unit, std::string doc, Getter g, Setter
   return row(std::move(path), Kind::Vec3, std::move(unit), std::move(doc), g, s);
 }
 
+// A user controller's key (navigator.python.*, navigator.plugin.*): empty
+// by default, left out of to_yaml while empty.
+Entry text(std::string path, std::string doc, Getter g, Setter s) {
+  Entry e = row(std::move(path), Kind::String, "", std::move(doc), g, s);
+  e.default_value = std::string();
+  e.omit_if_default = true;
+  return e;
+}
+
+Entry param_map(std::string path, std::string doc, Getter g, Setter s) {
+  Entry e = row(std::move(path), Kind::ParamMap, "", std::move(doc), g, s);
+  e.default_value = ControllerParams();
+  e.omit_if_default = true;
+  return e;
+}
+
 Entry only_when(Entry e, std::string key, std::string value) {
   e.when_key = std::move(key);
   e.when_value = std::move(value);
@@ -140,7 +162,9 @@ const std::vector<Choice> kNavigatorTypes = {
     {"dwa", static_cast<int>(NavigatorType::Dwa)},
     {"centroid", static_cast<int>(NavigatorType::Centroid)},
     {"farthest", static_cast<int>(NavigatorType::Farthest)},
-    {"outmost", static_cast<int>(NavigatorType::Outmost)}};
+    {"outmost", static_cast<int>(NavigatorType::Outmost)},
+    {"python", static_cast<int>(NavigatorType::Python)},
+    {"plugin", static_cast<int>(NavigatorType::Plugin)}};
 const std::vector<Choice> kSheepModelTypes = {
     {"reference_velocity", static_cast<int>(SheepModelType::ReferenceVelocity)},
     {"position_only", static_cast<int>(SheepModelType::PositionOnly)},
@@ -402,6 +426,28 @@ std::vector<Entry> baseline_rows() {
   };
 }
 
+// A user's controller (docs/python.md, docs/plugins.md), read whatever
+// navigator.type is (a sweep can put python, plugin and the built-in types on
+// one axis); needed when navigator.type is python or plugin (checks.cpp).
+std::vector<Entry> external_rows() {
+  return {
+      text("navigator.python.module",
+           "the controller's Python file, relative to the scenario file (navigator.type python)",
+           FIELD(navigator.python.module_path)),
+      text("navigator.python.class", "the controller's class in that file, built as "
+           "Class(params, scenario_info) and called as act(obs) every step",
+           FIELD(navigator.python.class_name)),
+      param_map("navigator.python.params", "the params dict handed to the class's constructor",
+                FIELD(navigator.python.params)),
+      text("navigator.plugin.path",
+           "the navigator plugin's shared library, relative to the scenario file "
+           "(navigator.type plugin)",
+           FIELD(navigator.plugin.path)),
+      param_map("navigator.plugin.params", "the parameters handed to the plugin's create()",
+                FIELD(navigator.plugin.params)),
+  };
+}
+
 // The paper's navigator (NavigatorType::Dwa, core/dwa_params.hpp): its keys sit
 // directly under navigator. (navigator.critics.split.weight, ...).
 std::vector<Entry> dwa_rows() {
@@ -589,7 +635,7 @@ std::vector<Entry> output_rows() {
 std::vector<Entry> build_table() {
   std::vector<Entry> all;
   for (auto part : {run_rows(), sheep_rows(), strombom_sheep_rows(), placement_rows(),
-                    navigator_rows(), strombom_rows(), baseline_rows(), dwa_rows(), render_rows(),
+                    navigator_rows(), strombom_rows(), baseline_rows(), external_rows(), dwa_rows(), render_rows(),
                     output_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
@@ -653,6 +699,20 @@ bool is_section(const std::string& path) {
   for (const Entry& e : entries())
     if (starts_with(e.path, path + ".")) return true;
   return false;
+}
+
+const Entry* param_map_of(const std::string& path, std::string* name) {
+  const Entry* e = find(parent_of(path));
+  if (!e || e->kind != Kind::ParamMap) return nullptr;
+  *name = path.substr(e->path.size() + 1);
+  return e;
+}
+
+bool is_param_name(const std::string& name) {
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) return false;
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+  return true;
 }
 
 std::vector<std::string> child_names(const std::string& section) {
@@ -733,6 +793,11 @@ std::string allowed(const Entry& e) {
                            " of finite numbers" + (bound.empty() ? "" : ", each " + bound),
                        e.unit);
     }
+    case Kind::String:
+      return "a string";
+    case Kind::ParamMap:
+      return "a map from names ([A-Za-z_][A-Za-z0-9_]*) to numbers, integers, true/false, "
+             "strings or lists of numbers";
   }
   return "";
 }
@@ -793,8 +858,63 @@ std::string format_value(const Entry& e, const Value& v) {
     }
     case Kind::DoubleList:
       return format_number_list(std::get<std::vector<double>>(v));
+    case Kind::String:
+      return quote_string(std::get<std::string>(v));
+    case Kind::ParamMap:
+      return format_params(std::get<ControllerParams>(v));
   }
   return "";
+}
+
+std::string quote_string(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7F) {  // YAML's \xNN escape: control characters
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string format_param(const ControllerParam& p) {
+  switch (p.type) {
+    case ControllerParam::Type::Bool:
+      return p.b ? "true" : "false";
+    case ControllerParam::Type::Int:
+      return std::to_string(p.i);
+    case ControllerParam::Type::Number: {
+      // 3.0 must read back as a number, not the integer 3.
+      std::string x = format_number(p.x);
+      if (x.find_first_of(".eE") == std::string::npos && x.find("inf") == std::string::npos) x += ".0";
+      return x;
+    }
+    case ControllerParam::Type::String:
+      return quote_string(p.s);
+    case ControllerParam::Type::NumberList: {
+      std::string out;
+      for (const double x : p.list) {
+        ControllerParam item;
+        item.x = x;
+        out += (out.empty() ? "" : ", ") + format_param(item);
+      }
+      return "[" + out + "]";
+    }
+  }
+  return "";
+}
+
+std::string format_params(const ControllerParams& params) {
+  std::string out;
+  for (const auto& [name, p] : params) out += (out.empty() ? "" : ", ") + name + ": " + format_param(p);
+  return "{" + out + "}";
 }
 
 std::string closest(const std::string& word, const std::vector<std::string>& candidates) {

@@ -15,7 +15,9 @@
 
 namespace skyherd::schema {
 
-enum class Kind { Uint, Int, Double, Bool, Enum, Vec3, Vec3List, ClusterList, DoubleList };
+// String: any scalar, as text. ParamMap: a map of identifiers to scalars or
+// lists of numbers (a user controller's parameters; ControllerParams).
+enum class Kind { Uint, Int, Double, Bool, Enum, Vec3, Vec3List, ClusterList, DoubleList, String, ParamMap };
 
 // An enum field's value as its integer (static_cast of the C++ enum).
 struct EnumValue {
@@ -23,9 +25,10 @@ struct EnumValue {
 };
 
 // One key's value, by Kind in order: Uint, Int, Double, Bool, Enum, Vec3,
-// Vec3List, ClusterList, DoubleList.
+// Vec3List, ClusterList, DoubleList, String, ParamMap.
 using Value = std::variant<std::uint64_t, std::int64_t, double, bool, EnumValue, Vec3,
-                           std::vector<Vec3>, std::vector<ClusterSpec>, std::vector<double>>;
+                           std::vector<Vec3>, std::vector<ClusterSpec>, std::vector<double>,
+                           std::string, ControllerParams>;
 
 // One allowed name of an enum key and the enum's value.
 struct Choice {
@@ -54,6 +57,10 @@ struct Entry {
   std::string default_from;            // the default is this key's value
   std::string when_key;                // if set: the key is used (and then
   std::string when_value;              //   required) only when when_key == when_value
+  // to_yaml leaves the key out while it has its default (the keys of the
+  // user controllers: a scenario that does not use them writes what it did
+  // before they existed).
+  bool omit_if_default = false;
   std::string unit;                    // "m", "m/s", "" for none
   std::string doc;                     // one line
   Getter get = nullptr;
@@ -71,6 +78,12 @@ const Entry* find(const std::string& path);
 
 // True when path names a map of keys ("" is the root, "sheep.limits", ...).
 bool is_section(const std::string& path);
+
+// The ParamMap row a path lies under ("navigator.python.params.gain" ->
+// navigator.python.params, *name = "gain"), or nullptr.
+const Entry* param_map_of(const std::string& path, std::string* name);
+// A valid parameter name: an identifier, [A-Za-z_][A-Za-z0-9_]*.
+bool is_param_name(const std::string& name);
 
 // Names of the keys directly inside a section, in file order.
 std::vector<std::string> child_names(const std::string& section);
@@ -104,6 +117,11 @@ std::string format_vec3(const Vec3& v);
 std::string format_cluster(const ClusterSpec& c);
 // "[x, y, ...]" (each number as format_number; "[]" when empty).
 std::string format_number_list(const std::vector<double>& v);
+// A string in double quotes, escaped, so that it reads back as the same string.
+std::string quote_string(const std::string& s);
+// One controller parameter and a map of them, in flow style ("{gain: 0.5, name: \"x\"}").
+std::string format_param(const ControllerParam& p);
+std::string format_params(const ControllerParams& params);
 // A scalar or flow-style YAML rendering of a value ("[1, 2, 3]", "true", ...).
 std::string format_value(const Entry& e, const Value& v);
 

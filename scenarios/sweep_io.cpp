@@ -191,7 +191,9 @@ YAML::Node load_root(const std::string& text, const std::string& file) {
 }
 
 bool is_scenario_key(const std::string& path) {
-  return !path.empty() && (schema::find(path) != nullptr || schema::is_section(path));
+  std::string param;  // navigator.python.params.NAME: one parameter of a controller
+  return !path.empty() && (schema::find(path) != nullptr || schema::is_section(path) ||
+                           schema::param_map_of(path, &param) != nullptr);
 }
 
 void check_scenario_key(const std::string& key, const Loc& at, const std::string& section) {

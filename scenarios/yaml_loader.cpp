@@ -15,6 +15,7 @@
 
 #include "core/errors.hpp"
 #include "scenarios/checks.hpp"
+#include "scenarios/controller_keys.hpp"
 #include "scenarios/locations.hpp"
 #include "scenarios/scenario_io.hpp"
 #include "scenarios/schema.hpp"
@@ -226,15 +227,82 @@ class Reader {
                      const Loc& v_at) { key(full, v, v_at, src); });
   }
 
-  // A key of the schema: a leaf or a section.
+  // A key of the schema: a leaf, a section, or one parameter of a ParamMap
+  // ("navigator.python.params.gain", from an override).
   void key(const std::string& path, const YAML::Node& n, const Loc& at, const Source& src) {
     const Entry* e = schema::find(path);
-    if (!e) return section(n, path, at, src);
+    std::string name;
+    if (!e) {
+      if (const Entry* map = schema::param_map_of(path, &name)) return param(*map, name, n, at, src);
+      return section(n, path, at, src);
+    }
     (*where_)[path] = at;
     e->set(*s_, value(*e, n, at, src));
   }
 
  private:
+  // One controller parameter, merged into its map (an override replaces one
+  // value and keeps the others).
+  void param(const Entry& map, const std::string& name, const YAML::Node& n, const Loc& at,
+             const Source& src) {
+    const std::string path = schema::join(map.path, name);
+    if (!schema::is_param_name(name))
+      fail(at, path, "'" + name + "' is not a parameter name (" + schema::allowed(map) + ")");
+    ControllerParams params = std::get<ControllerParams>(map.get(*s_));
+    params[name] = param_value(map, path, n, at, src);
+    (*where_)[path] = at;
+    map.set(*s_, params);
+  }
+
+  ControllerParam param_value(const Entry& map, const std::string& path, const YAML::Node& n,
+                              const Loc& at, const Source& src) {
+    const std::string allowed = schema::allowed(map);
+    ControllerParam p;
+    if (n.IsSequence()) {
+      p.type = ControllerParam::Type::NumberList;
+      for (size_t i = 0; i < n.size(); ++i) {
+        const YAML::Node item = n[i];
+        const std::string item_path = path + "[" + std::to_string(i) + "]";
+        p.list.push_back(read_number(item, item_path, item.IsNull() ? at : loc_of(src, item.Mark()),
+                                     "a list of finite numbers"));
+      }
+      return p;
+    }
+    if (!n.IsScalar()) expected(at, path, "a number, integer, true/false, string or list of numbers", n, allowed);
+    const Number kind = is_plain_scalar(n) ? classify(n.Scalar()) : Number::None;
+    if (kind == Number::Integer) {
+      p.type = ControllerParam::Type::Int;
+      if (!read_integer(n, path, at, allowed, &p.i))
+        fail(at, path, n.Scalar() + " is out of range (an integer from -2^63 to 2^63-1)");
+    } else if (kind != Number::None) {
+      p.type = ControllerParam::Type::Number;
+      p.x = read_number(n, path, at, allowed);
+    } else if (is_plain_scalar(n) && (n.Scalar() == "true" || n.Scalar() == "false")) {
+      p.type = ControllerParam::Type::Bool;
+      p.b = n.Scalar() == "true";
+    } else {
+      p.type = ControllerParam::Type::String;
+      p.s = n.Scalar();
+    }
+    return p;
+  }
+
+  ControllerParams param_map(const Entry& e, const YAML::Node& n, const Loc& at, const Source& src) {
+    for_each_key(n, e.path, at, src, param_names(n),
+                 [&](const std::string& name, const std::string&, const YAML::Node& v,
+                     const Loc& v_at) { param(e, name, v, v_at, src); });
+    return std::get<ControllerParams>(e.get(*s_));
+  }
+
+  // The names a ParamMap accepts: any given (they are checked one by one).
+  static std::vector<std::string> param_names(const YAML::Node& n) {
+    std::vector<std::string> names;
+    if (n.IsMap())
+      for (auto it = n.begin(); it != n.end(); ++it)
+        if (it->first.IsScalar()) names.push_back(it->first.Scalar());
+    return names;
+  }
+
   Value value(const Entry& e, const YAML::Node& n, const Loc& at, const Source& src) {
     const std::string allowed = schema::allowed(e);
     switch (e.kind) {
@@ -272,6 +340,11 @@ class Reader {
         return cluster_list(e, n, at, src);
       case Kind::DoubleList:
         return number_list(e, n, at, src);
+      case Kind::String:
+        if (!n.IsScalar()) expected(at, e.path, "a string", n, allowed);
+        return n.Scalar();
+      case Kind::ParamMap:
+        return param_map(e, n, at, src);
     }
     return {};
   }
@@ -374,7 +447,8 @@ void apply_override(const std::string& text, int index, Reader* reader) {
          "not an override (key.path=value, e.g. sheep.count=30)");
   const std::string path = trim(text.substr(0, eq));
   if (path.empty()) fail(start, "(override)", "no key before '=' (key.path=value, e.g. seed=3)");
-  if (!schema::find(path) && !schema::is_section(path)) {
+  std::string param;
+  if (!schema::find(path) && !schema::is_section(path) && !schema::param_map_of(path, &param)) {
     const std::string near = schema::closest(path, schema::all_paths());
     fail(start, path,
          "unknown key (" +
@@ -407,6 +481,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name,
   for (size_t i = 0; i < overrides.size(); ++i)
     apply_override(overrides[i], static_cast<int>(i) + 1, &reader);
   finish_scenario(&s, where);
+  finish_controller_keys(&s, name, where);
   s.source_path = name;
   return s;
 }

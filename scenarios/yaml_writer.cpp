@@ -67,6 +67,16 @@ void write_entry(const Entry& e, const Scenario& s, size_t depth, std::string* o
   }
 }
 
+// omit_if_default rows (String and ParamMap kinds) still at their default.
+bool omitted(const Entry& e, const Scenario& s) {
+  if (!e.omit_if_default || !e.default_value) return false;
+  const schema::Value v = e.get(s);
+  if (e.kind == Kind::String) return std::get<std::string>(v) == std::get<std::string>(*e.default_value);
+  if (e.kind == Kind::ParamMap)
+    return std::get<ControllerParams>(v) == std::get<ControllerParams>(*e.default_value);
+  return false;
+}
+
 }  // namespace
 
 std::string to_yaml(const Scenario& s) {
@@ -74,7 +84,7 @@ std::string to_yaml(const Scenario& s) {
       "# skyherd scenario, resolved: every key in use with its value (defaults filled in).\n";
   std::vector<std::string> open;
   for (const Entry& e : schema::entries()) {
-    if (!schema::is_active(e, s)) continue;
+    if (!schema::is_active(e, s) || omitted(e, s)) continue;
     const std::vector<std::string> parts = split(e.path);
     open_sections(parts, &open, &out);
     write_entry(e, s, parts.size() - 1, &out);

@@ -1,0 +1,310 @@
+#include "python/src/python_navigator.hpp"
+
+#include <pybind11/numpy.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "core/number_format.hpp"
+#include "core/step_clock.hpp"
+
+namespace skyherd::python {
+namespace {
+
+// The observation handed to Python. Its arrays are copies made on first
+// access and kept, so a controller may keep obs, or modify its arrays,
+// without touching the simulation.
+struct PyObservation {
+  NavigatorObservation o;
+  py::object p, v, ids, sheep_p, sheep_v, goal;
+};
+
+py::array_t<double> vec3_array(const Vec3& x) {
+  py::array_t<double> a(3);
+  double* d = a.mutable_data();
+  d[0] = x.x(), d[1] = x.y(), d[2] = x.z();
+  return a;
+}
+
+py::array_t<double> rows_array(const std::vector<Vec3>& rows) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "rows of 3 doubles");
+  py::array_t<double> a({static_cast<py::ssize_t>(rows.size()), py::ssize_t{3}});
+  if (!rows.empty()) std::memcpy(a.mutable_data(), rows.data()->data(), rows.size() * sizeof(Vec3));
+  return a;
+}
+
+py::array_t<std::int64_t> ids_array(const std::vector<int>& ids) {
+  py::array_t<std::int64_t> a(static_cast<py::ssize_t>(ids.size()));
+  std::int64_t* d = a.mutable_data();
+  for (size_t k = 0; k < ids.size(); ++k) d[k] = ids[k];
+  return a;
+}
+
+template <class F>
+py::object& cached(py::object& slot, F&& make) {
+  if (!slot) slot = make();
+  return slot;
+}
+
+py::object limits_info(const MotionLimits& l) {
+  const py::object ns = py::module_::import("types").attr("SimpleNamespace");
+  return ns(py::arg("v_max_hor_mps") = l.v_max_hor_mps, py::arg("v_max_up_mps") = l.v_max_up_mps,
+            py::arg("v_max_down_mps") = l.v_max_down_mps, py::arg("a_max_hor_mps2") = l.a_max_hor_mps2,
+            py::arg("a_max_up_mps2") = l.a_max_up_mps2, py::arg("a_max_down_mps2") = l.a_max_down_mps2);
+}
+
+std::string repr_excerpt(py::handle h) {
+  std::string r;
+  try {
+    r = py::repr(h).cast<std::string>();
+  } catch (py::error_already_set&) {
+    r = "(an object whose repr() fails)";
+  }
+  if (r.size() > 200) r = r.substr(0, 200) + "...";
+  return r;
+}
+
+// A Python file loaded afresh as a module of its own name (never one of
+// sys.modules' real modules: a controller file called random.py does not
+// replace the standard library's).
+py::module_ import_file(const std::string& path) {
+  const std::string stem = path.substr(path.find_last_of('/') + 1);
+  std::string name = "_skyherd_controller_";
+  for (const char c : stem.substr(0, stem.rfind('.')))
+    name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  const py::module_ util = py::module_::import("importlib.util");
+  const py::object loader = py::module_::import("importlib.machinery").attr("SourceFileLoader")(name, path);
+  const py::object spec = util.attr("spec_from_file_location")(name, path, py::arg("loader") = loader);
+  py::object module = util.attr("module_from_spec")(spec);
+  py::module_::import("sys").attr("modules")[py::str(name)] = module;
+  loader.attr("exec_module")(module);
+  return py::reinterpret_borrow<py::module_>(module);
+}
+
+std::string classes_of(const py::module_& m) {
+  std::string out;
+  const py::object type = py::module_::import("builtins").attr("type");
+  for (const auto& item : py::reinterpret_borrow<py::dict>(m.attr("__dict__"))) {
+    if (!py::isinstance(item.second, type)) continue;
+    const std::string owner = py::str(item.second.attr("__module__"));
+    if (owner != py::str(m.attr("__name__")).cast<std::string>()) continue;
+    out += (out.empty() ? "" : ", ") + py::str(item.first).cast<std::string>();
+  }
+  return out.empty() ? "none" : out;
+}
+
+class PythonNavigator : public Navigator {
+ public:
+  explicit PythonNavigator(const Scenario& s) : clock_(s.dt_s) {
+    const PythonNavigatorSpec& spec = s.navigator.python;
+    label_ = spec.class_name + " (" + spec.module_path + ")";
+    py::gil_scoped_acquire gil;
+    py::module_ module;
+    try {
+      module = import_file(spec.module_path);
+    } catch (py::error_already_set& e) {
+      throw ControllerError("navigator.python.module: cannot import " + spec.module_path + ":\n" +
+                            format_python_error(e));
+    }
+    if (!py::hasattr(module, spec.class_name.c_str()))
+      throw ControllerError("navigator.python.class: " + spec.module_path + " has no class '" + spec.class_name +
+                            "' (classes defined there: " + classes_of(module) + ")");
+    const py::object cls = module.attr(spec.class_name.c_str());
+    try {
+      instance_ = cls(params_dict(spec.params), scenario_info(s));
+    } catch (py::error_already_set& e) {
+      throw ControllerError("navigator.python: " + spec.class_name + "(params, scenario_info) failed (" +
+                            spec.module_path + "):\n" + format_python_error(e));
+    }
+    if (!py::hasattr(instance_, "act") || !PyCallable_Check(instance_.attr("act").ptr()))
+      throw ControllerError("navigator.python: " + label_ + " has no act(obs) method");
+    act_ = instance_.attr("act");
+    if (py::hasattr(instance_, "status") && PyCallable_Check(instance_.attr("status").ptr()))
+      status_fn_ = instance_.attr("status");
+    status_.mode = "none";
+  }
+
+  ~PythonNavigator() override {
+    py::gil_scoped_acquire gil;
+    status_fn_ = py::object();
+    act_ = py::object();
+    instance_ = py::object();
+  }
+
+  const char* name() const override { return "python"; }
+
+  Vec3 act(const NavigatorObservation& obs) override {
+    py::gil_scoped_acquire gil;
+    py::object result;
+    try {
+      result = act_(make_observation(obs));
+    } catch (py::error_already_set& e) {
+      throw ControllerError("navigator.python: " + where(obs) + ": act(obs) raised:\n" + format_python_error(e));
+    }
+    const Vec3 a = acceleration(result, obs);
+    if (status_fn_) status_.mode = mode(obs);
+    return a;
+  }
+
+ private:
+  std::string where(const NavigatorObservation& obs) const {
+    return label_ + " at step " + std::to_string(obs.step) + " (t = " + clock_.format_t(obs.step) + " s)";
+  }
+
+  // Anything numpy turns into 3 floats; a float64 array or a list or tuple
+  // of 3 Python numbers are read without numpy's conversion.
+  Vec3 acceleration(const py::object& r, const NavigatorObservation& obs) const {
+    Vec3 a;
+    if (!read_fast(r, &a)) {
+      py::array_t<double> arr;
+      try {
+        arr = py::module_::import("numpy").attr("asarray")(r, py::arg("dtype") = "float64");
+      } catch (py::error_already_set& e) {
+        throw ControllerError("navigator.python: " + where(obs) + ": act(obs) returned " + repr_excerpt(r) +
+                              ", which is not 3 numbers (a 3-vector [ax, ay, az] in m/s^2): " +
+                              format_python_error(e));
+      }
+      if (arr.ndim() != 1 || arr.shape(0) != 3) {
+        std::string shape;
+        for (py::ssize_t k = 0; k < arr.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(arr.shape(k));
+        if (arr.ndim() == 1) shape += ",";
+        throw ControllerError("navigator.python: " + where(obs) + ": act(obs) returned " + repr_excerpt(r) +
+                              " of shape (" + shape + "), not (3,) (a 3-vector [ax, ay, az] in m/s^2)");
+      }
+      a = Vec3(arr.at(0), arr.at(1), arr.at(2));
+    }
+    if (!a.allFinite()) {
+      std::ostringstream msg;
+      msg << "navigator.python: " << where(obs) << ": act(obs) returned a non-finite acceleration ["
+          << format_number(a.x()) << ", " << format_number(a.y()) << ", " << format_number(a.z())
+          << "] (3 finite numbers, in m/s^2)";
+      throw ControllerError(msg.str());
+    }
+    return a;
+  }
+
+  static bool read_fast(const py::object& r, Vec3* a) {
+    PyObject* o = r.ptr();
+    if (py::isinstance<py::array>(r)) {
+      const auto arr = py::reinterpret_borrow<py::array>(r);
+      if (arr.ndim() != 1 || arr.shape(0) != 3 || !arr.dtype().is(py::dtype::of<double>())) return false;
+      const auto* base = static_cast<const char*>(arr.data());
+      for (int k = 0; k < 3; ++k) (*a)[k] = *reinterpret_cast<const double*>(base + k * arr.strides(0));
+      return true;
+    }
+    if ((!PyList_Check(o) && !PyTuple_Check(o)) || PySequence_Fast_GET_SIZE(o) != 3) return false;
+    for (int k = 0; k < 3; ++k) {
+      PyObject* item = PySequence_Fast_GET_ITEM(o, k);
+      if (!PyFloat_CheckExact(item)) return false;
+      (*a)[k] = PyFloat_AS_DOUBLE(item);
+    }
+    return true;
+  }
+
+  std::string mode(const NavigatorObservation& obs) const {
+    py::object m;
+    try {
+      m = status_fn_();
+    } catch (py::error_already_set& e) {
+      throw ControllerError("navigator.python: " + where(obs) + ": status() raised:\n" + format_python_error(e));
+    }
+    if (!py::isinstance<py::str>(m))
+      throw ControllerError("navigator.python: " + where(obs) + ": status() returned " + repr_excerpt(m) +
+                            " (a str: the mode)");
+    return m.cast<std::string>();
+  }
+
+  StepClock clock_;
+  std::string label_;
+  py::object instance_, act_, status_fn_;
+};
+
+}  // namespace
+
+void bind_observation(py::module_& m) {
+  py::class_<PyObservation>(m, "Observation", py::module_local(),
+                            "What the navigator senses at one step (docs/python.md): its own state, the goal, "
+                            "and the sheep within its sensing radius")
+      .def_property_readonly("step", [](const PyObservation& x) { return x.o.step; })
+      .def_property_readonly("t", [](const PyObservation& x) { return x.o.t_s; }, "time [s]")
+      .def_property_readonly(
+          "p", [](PyObservation& x) { return cached(x.p, [&] { return vec3_array(x.o.p_m); }); },
+          "the navigator's position (3,) [m]")
+      .def_property_readonly(
+          "v", [](PyObservation& x) { return cached(x.v, [&] { return vec3_array(x.o.v_mps); }); },
+          "the navigator's velocity (3,) [m/s]")
+      .def_property_readonly(
+          "sheep_ids", [](PyObservation& x) { return cached(x.ids, [&] { return ids_array(x.o.sheep_ids); }); },
+          "ids of the M observed sheep (M,), increasing")
+      .def_property_readonly(
+          "sheep_p", [](PyObservation& x) { return cached(x.sheep_p, [&] { return rows_array(x.o.sheep_p_m); }); },
+          "their positions (M, 3) [m]")
+      .def_property_readonly(
+          "sheep_v",
+          [](PyObservation& x) { return cached(x.sheep_v, [&] { return rows_array(x.o.sheep_v_mps); }); },
+          "their velocities (M, 3) [m/s]")
+      .def_property_readonly(
+          "goal", [](PyObservation& x) { return cached(x.goal, [&] { return vec3_array(x.o.goal_m); }); },
+          "the goal's centre (3,) [m]")
+      .def_property_readonly("goal_radius", [](const PyObservation& x) { return x.o.goal_radius_m; }, "[m]")
+      .def("__repr__", [](const PyObservation& x) {
+        return "<skyherd Observation step " + std::to_string(x.o.step) + ", " +
+               std::to_string(x.o.sheep_ids.size()) + " sheep seen>";
+      });
+}
+
+py::object make_observation(const NavigatorObservation& obs) {
+  return py::cast(PyObservation{obs, {}, {}, {}, {}, {}, {}}, py::return_value_policy::move);
+}
+
+py::object scenario_info(const Scenario& s) {
+  const py::object ns = py::module_::import("types").attr("SimpleNamespace");
+  return ns(py::arg("dt_s") = s.dt_s, py::arg("duration_s") = s.duration_s, py::arg("seed") = s.seed,
+            py::arg("n_sheep") = s.sheep.count, py::arg("goal_m") = vec3_array(s.goal_m),
+            py::arg("goal_radius_m") = s.goal_radius_m, py::arg("r_indiv_m") = s.r_indiv_m,
+            py::arg("r_safe_m") = s.r_safe_m, py::arg("altitude_floor_m") = s.altitude_floor_m,
+            py::arg("navigator_sensing_radius_m") = s.navigator.sensing_radius_m,
+            py::arg("sheep_sensing_radius_m") = s.sheep.sensing_radius_m,
+            py::arg("navigator_tau_s") = s.navigator.tau_s,
+            py::arg("navigator_limits") = limits_info(s.navigator.limits),
+            py::arg("sheep_limits") = limits_info(s.sheep.limits));
+}
+
+py::dict params_dict(const ControllerParams& params) {
+  py::dict d;
+  for (const auto& [name, p] : params) {
+    switch (p.type) {
+      case ControllerParam::Type::Bool: d[py::str(name)] = py::bool_(p.b); break;
+      case ControllerParam::Type::Int: d[py::str(name)] = py::int_(p.i); break;
+      case ControllerParam::Type::Number: d[py::str(name)] = py::float_(p.x); break;
+      case ControllerParam::Type::String: d[py::str(name)] = py::str(p.s); break;
+      case ControllerParam::Type::NumberList: {
+        py::list l;
+        for (const double x : p.list) l.append(py::float_(x));
+        d[py::str(name)] = l;
+        break;
+      }
+    }
+  }
+  return d;
+}
+
+std::unique_ptr<Navigator> make_python_navigator_here(const Scenario& s) {
+  return std::make_unique<PythonNavigator>(s);
+}
+
+std::string format_python_error(py::error_already_set& e) {
+  try {
+    const py::object lines =
+        py::module_::import("traceback").attr("format_exception")(e.type(), e.value(), e.trace());
+    std::string out;
+    for (const py::handle line : lines) out += line.cast<std::string>();
+    while (!out.empty() && out.back() == '\n') out.pop_back();
+    return out;
+  } catch (py::error_already_set&) {
+    return e.what();
+  }
+}
+
+}  // namespace skyherd::python

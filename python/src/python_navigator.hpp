@@ -1,0 +1,45 @@
+#pragma once
+// The Python side of navigator.type python and of Simulation.observe(): one
+// implementation, compiled into the skyherd package (skyherd._core, inside
+// the user's interpreter) and into the bridge module the CLI loads (which
+// embeds an interpreter). docs/python.md is the contract:
+//
+//   ctrl = Class(params: dict, scenario_info)    # once per run
+//   a = ctrl.act(obs)                            # once per step: 3 floats, m/s^2
+//   ctrl.status() -> str                          # optional: the mode, to events.csv
+//
+// obs: step, t, p (3,), v (3,), sheep_ids (M,), sheep_p (M, 3), sheep_v (M, 3),
+// goal (3,), goal_radius, for the M sheep within the navigator's sensing radius.
+// Call with the GIL held.
+#include <pybind11/pybind11.h>
+
+#include <memory>
+
+#include "controllers/navigator.hpp"
+
+namespace skyherd::python {
+
+namespace py = pybind11;
+
+// Registers Observation (module-local, so that the package and the bridge
+// can both be loaded in one process) in m.
+void bind_observation(py::module_& m);
+
+// The Python object act(obs) receives: a copy of the observation; its
+// arrays are made when first read.
+py::object make_observation(const NavigatorObservation& obs);
+
+// The scenario_info a controller's constructor receives (types.SimpleNamespace).
+py::object scenario_info(const Scenario& s);
+// navigator.python.params as a dict.
+py::dict params_dict(const ControllerParams& params);
+
+// Builds the navigator of navigator.python.* (imports the module afresh,
+// builds the class). Throws ControllerError. Needs bind_observation() to
+// have run in this interpreter.
+std::unique_ptr<Navigator> make_python_navigator_here(const Scenario& s);
+
+// The Python traceback of the current exception, as Python prints it.
+std::string format_python_error(py::error_already_set& e);
+
+}  // namespace skyherd::python

@@ -1,0 +1,65 @@
+#include "scenarios/controller_keys.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "scenarios/schema.hpp"
+
+namespace fs = std::filesystem;
+
+namespace skyherd {
+namespace {
+
+// Relative to the scenario file's folder (the current directory for a
+// scenario given as text), absolute and normalised.
+std::string resolved(const std::string& path, const std::string& scenario_file) {
+  if (path.empty()) return path;
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(scenario_file).parent_path() / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+void require_given(const std::string& value, const Locations& where, const std::string& key,
+                   const std::string& type, const std::string& what) {
+  if (!value.empty()) return;
+  fail(locate(where, key), key,
+       "missing required key (needed when navigator.type is " + type + "; " + what + ")");
+}
+
+void require_readable(const std::string& path, const Locations& where, const std::string& key,
+                      const std::string& what) {
+  std::error_code ec;
+  const bool dir = fs::is_directory(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (in && !dir) return;
+  fail(locate(where, key), key,
+       "cannot open " + path + ": " + (dir ? "a directory" : std::strerror(errno)) + " (" + what +
+           ", relative to the scenario file)");
+}
+
+}  // namespace
+
+void finish_controller_keys(Scenario* s, const std::string& scenario_file, const Locations& where) {
+  PythonNavigatorSpec& py = s->navigator.python;
+  PluginNavigatorSpec& plugin = s->navigator.plugin;
+  py.module_path = resolved(py.module_path, scenario_file);
+  plugin.path = resolved(plugin.path, scenario_file);
+  if (s->navigator.type == NavigatorType::Python) {
+    const std::string module_key = "navigator.python.module", class_key = "navigator.python.class";
+    require_given(py.module_path, where, module_key, "python", "a Python file");
+    require_readable(py.module_path, where, module_key, "a Python file");
+    require_given(py.class_name, where, class_key, "python", "a class name in the module");
+    if (!schema::is_param_name(py.class_name))
+      fail(locate(where, class_key), class_key,
+           "'" + py.class_name + "' is not a Python class name (an identifier, [A-Za-z_][A-Za-z0-9_]*)");
+  }
+  if (s->navigator.type == NavigatorType::Plugin) {
+    const std::string key = "navigator.plugin.path";
+    require_given(plugin.path, where, key, "plugin", "a shared library (.so)");
+    require_readable(plugin.path, where, key, "a shared library (.so)");
+  }
+}
+
+}  // namespace skyherd
