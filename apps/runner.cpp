@@ -30,7 +30,7 @@ std::string renamed(std::string msg, const RunDir& dir) {
 }  // namespace
 
 RunSummary run_scenario(const Scenario& s, const RunOptions& opt) {
-  RunDir dir(opt.out_dir);
+  RunDir dir(opt.out_dir, {"run", {}, opt.overwrite});
   RunSummary out;
   auto add_file = [&](const std::string& name) {
     out.files.push_back(name);

@@ -14,6 +14,7 @@ struct RunOptions {
   bool progress = false;  // progress line on stderr
   bool video = false;     // render DIR/video.mp4 while running (skyherd run --video)
   bool frames = false;    // render DIR/frames/NNNNNN.png while running (--frames)
+  bool overwrite = false; // out_dir may be an earlier skyherd output, replaced (--overwrite)
   // DIR/trajectory.csv and DIR/predicted_paths.csv, the two large files (a
   // batch may keep only the summaries, events and clusters).
   bool write_trajectory = true;

@@ -6,7 +6,7 @@
 
 namespace skyherd {
 
-// Throws std::runtime_error("write error on PATH: reason").
+// Throws WriteError ("cannot write PATH: reason", exit status 5): core/file_io.hpp.
 void write_output_file(const std::string& path, const std::string& text);
 
 }  // namespace skyherd

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/file_io.hpp"
 #include "core/number_format.hpp"
 
 namespace skyherd {
@@ -15,7 +16,7 @@ TrajectoryRecorder::~TrajectoryRecorder() {
 void TrajectoryRecorder::start(const Scenario& s, const WorldState&) {
   if (f_) std::fclose(f_);
   f_ = std::fopen(path_.c_str(), "wb");
-  if (!f_) throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  if (!f_) throw WriteError(path_, errno);
   clock_ = std::make_unique<StepClock>(s.dt_s);
   buf_ = "step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az\n";
 }
@@ -42,7 +43,7 @@ void TrajectoryRecorder::record(const StepRecord& r) {
 
 void TrajectoryRecorder::flush() {
   if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
-    throw std::runtime_error("write error on " + path_ + ": " + std::strerror(errno));
+    throw WriteError(path_, errno);
   buf_.clear();
 }
 
@@ -51,7 +52,7 @@ void TrajectoryRecorder::finish(const RunOutcome&) {
   flush();
   const bool bad = std::fclose(f_) != 0;
   f_ = nullptr;
-  if (bad) throw std::runtime_error("write error on " + path_ + ": " + std::strerror(errno));
+  if (bad) throw WriteError(path_, errno, "on close");
 }
 
 }  // namespace skyherd
