@@ -11,6 +11,14 @@ endif()
 
 option(SKYHERD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKYHERD_BUILD_BENCH "Build the benchmarks" ON)
+include(GNUInstallDirs)
+
+# The static libraries also go into shared objects: the Python package's
+# extension, the python navigator's bridge, and the plugins and modules
+# users build against an installed skyherd. -fno-semantic-interposition
+# keeps the inlining of a non-PIC build (no global function of ours is
+# interposed), so the code, and every result, is the same.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Same bits on every run and thread count: no fused multiply-add contraction,
 # no fast-math anywhere.
@@ -23,6 +31,14 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+add_compile_options(-fno-semantic-interposition)
+
+# The C API of navigator plugins (include/skyherd/navigator_plugin.h), header only.
+add_library(skyherd_plugin_api INTERFACE)
+target_include_directories(skyherd_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+include(cmake/python.cmake)  # SKYHERD_PYTHON: the Python package and the python navigator's bridge
 
 enable_testing()
 
@@ -36,7 +52,21 @@ add_subdirectory(scenarios)
 add_subdirectory(recorders)
 add_subdirectory(render)
 add_subdirectory(apps)
+if(SKYHERD_PYTHON)
+  add_subdirectory(python)
+endif()
+# The out-of-tree plugin example, built here too (its tests: the plugin's run
+# equals the built-in centroid's); scripts/test_install.sh builds it against
+# the installed package.
+# skyherd::skyherd: everything to build, run and record a Simulation.
+add_library(skyherd_all INTERFACE)
+target_link_libraries(skyherd_all INTERFACE skyherd_recorders skyherd_sim skyherd_scenarios)
+add_library(skyherd::skyherd ALIAS skyherd_all)
+add_library(skyherd::plugin_api ALIAS skyherd_plugin_api)
+add_subdirectory(examples/cpp_navigator)
 add_subdirectory(tests)
 if(SKYHERD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+include(cmake/install.cmake)  # cmake --install: headers, libraries, the CLI, find_package(skyherd)

@@ -339,6 +339,9 @@ std::string transient_failure(const WriteError& e, const std::string& run_dir) {
     } catch (const NonFiniteError& e) {
       record_failure(run_dir, std::string("non-finite state: ") + e.what(), &s);
       ::_exit(0);
+    } catch (const ControllerError& e) {
+      record_failure(run_dir, std::string("controller failed: ") + e.what(), &s);
+      ::_exit(0);
     } catch (const WriteError& e) {
       record_failure(run_dir, transient_failure(e, run_dir), &s);
       ::_exit(0);

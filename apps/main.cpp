@@ -4,7 +4,9 @@
 // state, 4 a video, frames or figures could not be made (ffmpeg or gnuplot
 // missing or failing, no GL context; the run's data files are complete),
 // 5 an output file could not be written (disk full, permissions; nothing
-// is left in place), 1 any other error.
+// is left in place), 6 a user's controller failed (navigator.type python or
+// plugin: not found, an exception in it, a bad acceleration, another API
+// version; no run directory is left), 1 any other error.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +28,9 @@
 #include "scenarios/scenario_io.hpp"
 
 namespace {
+
+// A user's controller (navigator.type python or plugin) failed.
+constexpr int kControllerFailed = 6;
 
 struct RunArgs {
   std::string scenario;
@@ -198,6 +203,10 @@ int main(int argc, char** argv) {
   } catch (const skyherd::NonFiniteError& e) {
     std::cerr << "skyherd: run stopped: " << e.what() << "\n";
     return 3;
+  } catch (const skyherd::ControllerError& e) {
+    std::cerr << "skyherd: run stopped: the controller failed: " << e.what()
+              << "\n(no run directory was left)\n";
+    return kControllerFailed;
   } catch (const skyherd::WriteError& e) {
     std::cerr << "skyherd: output not written: " << e.what()
               << "\n(nothing was left in place: no partial output directory)\n";

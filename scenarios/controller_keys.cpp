@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "scenarios/schema.hpp"
 
@@ -11,15 +12,6 @@ namespace fs = std::filesystem;
 
 namespace skyherd {
 namespace {
-
-// Relative to the scenario file's folder (the current directory for a
-// scenario given as text), absolute and normalised.
-std::string resolved(const std::string& path, const std::string& scenario_file) {
-  if (path.empty()) return path;
-  fs::path p(path);
-  if (p.is_relative()) p = fs::path(scenario_file).parent_path() / p;
-  return fs::absolute(p).lexically_normal().string();
-}
 
 void require_given(const std::string& value, const Locations& where, const std::string& key,
                    const std::string& type, const std::string& what) {
@@ -35,18 +27,15 @@ void require_readable(const std::string& path, const Locations& where, const std
   std::ifstream in(path, std::ios::binary);
   if (in && !dir) return;
   fail(locate(where, key), key,
-       "cannot open " + path + ": " + (dir ? "a directory" : std::strerror(errno)) + " (" + what +
-           ", relative to the scenario file)");
+       "cannot open " + path + ": " + (dir ? "a directory" : std::strerror(errno)) + " (" + what + ")");
 }
 
 }  // namespace
 
-void finish_controller_keys(Scenario* s, const std::string& scenario_file, const Locations& where) {
-  PythonNavigatorSpec& py = s->navigator.python;
-  PluginNavigatorSpec& plugin = s->navigator.plugin;
-  py.module_path = resolved(py.module_path, scenario_file);
-  plugin.path = resolved(plugin.path, scenario_file);
-  if (s->navigator.type == NavigatorType::Python) {
+void check_controller_keys(const Scenario& s, const Locations& where) {
+  const PythonNavigatorSpec& py = s.navigator.python;
+  const PluginNavigatorSpec& plugin = s.navigator.plugin;
+  if (s.navigator.type == NavigatorType::Python) {
     const std::string module_key = "navigator.python.module", class_key = "navigator.python.class";
     require_given(py.module_path, where, module_key, "python", "a Python file");
     require_readable(py.module_path, where, module_key, "a Python file");
@@ -55,7 +44,7 @@ void finish_controller_keys(Scenario* s, const std::string& scenario_file, const
       fail(locate(where, class_key), class_key,
            "'" + py.class_name + "' is not a Python class name (an identifier, [A-Za-z_][A-Za-z0-9_]*)");
   }
-  if (s->navigator.type == NavigatorType::Plugin) {
+  if (s.navigator.type == NavigatorType::Plugin) {
     const std::string key = "navigator.plugin.path";
     require_given(plugin.path, where, key, "plugin", "a shared library (.so)");
     require_readable(plugin.path, where, key, "a shared library (.so)");

@@ -129,6 +129,12 @@ Entry text(std::string path, std::string doc, Getter g, Setter s) {
   return e;
 }
 
+Entry file(std::string path, std::string doc, Getter g, Setter s) {
+  Entry e = text(std::move(path), std::move(doc), g, s);
+  e.file_path = true;
+  return e;
+}
+
 Entry param_map(std::string path, std::string doc, Getter g, Setter s) {
   Entry e = row(std::move(path), Kind::ParamMap, "", std::move(doc), g, s);
   e.default_value = ControllerParams();
@@ -431,7 +437,7 @@ std::vector<Entry> baseline_rows() {
 // one axis); needed when navigator.type is python or plugin (checks.cpp).
 std::vector<Entry> external_rows() {
   return {
-      text("navigator.python.module",
+      file("navigator.python.module",
            "the controller's Python file, relative to the scenario file (navigator.type python)",
            FIELD(navigator.python.module_path)),
       text("navigator.python.class", "the controller's class in that file, built as "
@@ -439,7 +445,7 @@ std::vector<Entry> external_rows() {
            FIELD(navigator.python.class_name)),
       param_map("navigator.python.params", "the params dict handed to the class's constructor",
                 FIELD(navigator.python.params)),
-      text("navigator.plugin.path",
+      file("navigator.plugin.path",
            "the navigator plugin's shared library, relative to the scenario file "
            "(navigator.type plugin)",
            FIELD(navigator.plugin.path)),

@@ -61,6 +61,11 @@ struct Entry {
   // user controllers: a scenario that does not use them writes what it did
   // before they existed).
   bool omit_if_default = false;
+  // String: a file path. Relative paths are made absolute when read: a
+  // scenario file's against its folder, an override's (--set, a sweep's
+  // values, Python's overrides) against the current directory; to_yaml then
+  // writes the absolute path, so a run's scenario.yaml reproduces it anywhere.
+  bool file_path = false;
   std::string unit;                    // "m", "m/s", "" for none
   std::string doc;                     // one line
   Getter get = nullptr;

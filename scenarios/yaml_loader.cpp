@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -147,6 +148,15 @@ Vec3 read_vec3(const YAML::Node& n, const std::string& path, const Loc& at, cons
         read_number(item, path + "[" + std::to_string(i) + "]", loc_of(src, item.Mark()), allowed);
   }
   return v;
+}
+
+// A file path as given in src: relative to a scenario file's folder, or for
+// an override to the current directory; absolute and normalised ("" stays).
+std::string absolute_path(const std::string& path, const Source& src) {
+  if (path.empty()) return path;
+  std::filesystem::path p(path);
+  if (p.is_relative() && src.override_index == 0) p = std::filesystem::path(src.name).parent_path() / p;
+  return std::filesystem::absolute(p).lexically_normal().string();
 }
 
 // ---- maps --------------------------------------------------------------------
@@ -342,7 +352,7 @@ class Reader {
         return number_list(e, n, at, src);
       case Kind::String:
         if (!n.IsScalar()) expected(at, e.path, "a string", n, allowed);
-        return n.Scalar();
+        return e.file_path ? absolute_path(n.Scalar(), src) : n.Scalar();
       case Kind::ParamMap:
         return param_map(e, n, at, src);
     }
@@ -481,7 +491,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name,
   for (size_t i = 0; i < overrides.size(); ++i)
     apply_override(overrides[i], static_cast<int>(i) + 1, &reader);
   finish_scenario(&s, where);
-  finish_controller_keys(&s, name, where);
+  check_controller_keys(s, where);
   s.source_path = name;
   return s;
 }

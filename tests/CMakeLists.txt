@@ -10,4 +10,10 @@ target_compile_definitions(skyherd_tests PRIVATE
   SKYHERD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKYHERD_BINARY="$<TARGET_FILE:skyherd>")
 add_dependencies(skyherd_tests skyherd)
+# Navigator plugins of the tests (plugins/) and the example's (examples/cpp_navigator).
+add_subdirectory(plugins)
+add_dependencies(skyherd_tests ${SKYHERD_TEST_PLUGINS} centroid_plugin)
+target_compile_definitions(skyherd_tests PRIVATE
+  SKYHERD_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:skyherd_test_plugin_constant>"
+  SKYHERD_EXAMPLE_PLUGIN="$<TARGET_FILE:centroid_plugin>")
 gtest_discover_tests(skyherd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -22,14 +22,46 @@ struct InputErrorParts {
   int line = 0, column = 0;
 };
 
+// Read back from the message's one format (core/errors.hpp).
 InputErrorParts parts_of(const InputError& e) {
   InputErrorParts p;
-  p.file = e.file();
-  p.line = e.line();
-  p.column = e.column();
-  p.key = e.key();
-  p.problem = e.problem();
-  p.allowed = e.allowed();
+  std::string rest = e.what();
+  // FILE:LINE:COL: (FILE may hold ':'; LINE and COL are digits)
+  const size_t head = rest.find(": ");
+  if (head != std::string::npos) {
+    const std::string loc = rest.substr(0, head);
+    const size_t c2 = loc.rfind(':');
+    const size_t c1 = c2 == std::string::npos || c2 == 0 ? std::string::npos : loc.rfind(':', c2 - 1);
+    auto digits = [](const std::string& x) {
+      return !x.empty() && x.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (c1 != std::string::npos && digits(loc.substr(c1 + 1, c2 - c1 - 1)) && digits(loc.substr(c2 + 1))) {
+      p.file = loc.substr(0, c1);
+      p.line = std::stoi(loc.substr(c1 + 1, c2 - c1 - 1));
+      p.column = std::stoi(loc.substr(c2 + 1));
+      rest = rest.substr(head + 2);
+      const size_t key_end = rest.find(": ");
+      if (key_end != std::string::npos && rest.find(' ') >= key_end) {
+        p.key = rest.substr(0, key_end);
+        rest = rest.substr(key_end + 2);
+      }
+    }
+  }
+  // "what is wrong (what is allowed)": the last parenthesis at the end.
+  if (!rest.empty() && rest.back() == ')') {
+    int depth = 0;
+    for (size_t i = rest.size(); i-- > 0;) {
+      if (rest[i] == ')') ++depth;
+      if (rest[i] == '(' && --depth == 0) {
+        if (i > 0 && rest[i - 1] == ' ') {
+          p.allowed = rest.substr(i + 1, rest.size() - i - 2);
+          rest = rest.substr(0, i - 1);
+        }
+        break;
+      }
+    }
+  }
+  p.problem = rest;
   return p;
 }
 
@@ -57,7 +89,7 @@ PYBIND11_MODULE(_core, m) {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
       const InputErrorParts parts = parts_of(e);
-      py::object exc = scenario_error(py::str(e.what()));
+      py::object exc = py::reinterpret_borrow<py::object>(scenario_error)(py::str(e.what()));
       exc.attr("file") = parts.file;
       exc.attr("line") = parts.line;
       exc.attr("column") = parts.column;
@@ -118,9 +150,10 @@ PYBIND11_MODULE(_core, m) {
 
   m.def(
       "_run",
-      [](const Scenario& s, const std::string& out, bool trajectory, bool video) {
+      [](const Scenario& s, const std::string& out, bool trajectory, bool video, bool overwrite) {
         RunOptions opt;
         opt.out_dir = out;
+        opt.overwrite = overwrite;
         opt.write_trajectory = trajectory;
         opt.video = video;
         const RunSummary r = run_scenario(s, opt);
@@ -128,5 +161,6 @@ PYBIND11_MODULE(_core, m) {
         if (!r.render_error.empty()) d["render_error"] = r.render_error;
         return d;
       },
-      py::arg("scenario"), py::arg("out"), py::arg("trajectory") = true, py::arg("video") = false);
+      py::arg("scenario"), py::arg("out"), py::arg("trajectory") = true, py::arg("video") = false,
+      py::arg("overwrite") = false);
 }

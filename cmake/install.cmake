@@ -1,0 +1,36 @@
+# cmake --install: the CLI, the headers, the libraries and a CMake package,
+# so that an out-of-tree project does (examples/cpp_navigator/):
+#
+#   find_package(skyherd REQUIRED)
+#   target_link_libraries(my_plugin PRIVATE skyherd::plugin_api)   # a navigator plugin
+#   target_link_libraries(my_app PRIVATE skyherd::skyherd)         # drive a Simulation
+#
+# Headers go to include/skyherd/ with the tree's layout ("core/scenario.hpp",
+# "sim/simulation.hpp") and the plugin API as <skyherd/navigator_plugin.h>.
+include(CMakePackageConfigHelpers)
+
+set(SKYHERD_EXPORTED_LIBS
+  skyherd_core skyherd_agents skyherd_engine skyherd_external_navigators skyherd_controllers
+  skyherd_scenarios skyherd_sim skyherd_audit skyherd_recorders)
+foreach(lib ${SKYHERD_EXPORTED_LIBS})
+  string(REPLACE "skyherd_" "" short ${lib})
+  set_target_properties(${lib} PROPERTIES EXPORT_NAME ${short})
+endforeach()
+set_target_properties(skyherd_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+
+set_target_properties(skyherd_all PROPERTIES EXPORT_NAME skyherd)
+
+install(TARGETS skyherd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${SKYHERD_EXPORTED_LIBS} skyherd_plugin_api skyherd_all EXPORT skyherdTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skyherd)
+install(DIRECTORY core agents engine controllers sim scenarios recorders audit
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skyherd FILES_MATCHING PATTERN "*.hpp")
+install(FILES include/skyherd/navigator_plugin.h include/skyherd/navigator_plugin.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skyherd)
+install(EXPORT skyherdTargets NAMESPACE skyherd:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skyherd)
+configure_package_config_file(cmake/skyherdConfig.cmake.in ${CMAKE_BINARY_DIR}/skyherdConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skyherd)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/skyherdConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/skyherdConfig.cmake ${CMAKE_BINARY_DIR}/skyherdConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/skyherd)

@@ -1,0 +1,12 @@
+# Navigator plugins for the tests (test_plugins.cpp, one behaviour each).
+foreach(kind constant:1 version:2 no_entry:3 refuse:4)
+  string(REPLACE ":" ";" kv ${kind})
+  list(GET kv 0 name)
+  list(GET kv 1 number)
+  add_library(skyherd_test_plugin_${name} MODULE test_plugins.cpp)
+  target_compile_definitions(skyherd_test_plugin_${name} PRIVATE PLUGIN_KIND=${number})
+  target_link_libraries(skyherd_test_plugin_${name} PRIVATE skyherd_plugin_api)
+  set_target_properties(skyherd_test_plugin_${name} PROPERTIES CXX_VISIBILITY_PRESET hidden)
+  list(APPEND SKYHERD_TEST_PLUGINS skyherd_test_plugin_${name})
+endforeach()
+set(SKYHERD_TEST_PLUGINS ${SKYHERD_TEST_PLUGINS} PARENT_SCOPE)
