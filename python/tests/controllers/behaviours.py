@@ -1,0 +1,88 @@
+"""Controllers that misbehave on purpose, for the error tests; and a few
+well-behaved ones. params select what they do."""
+
+import numpy as np
+
+
+class Constant:
+    """a = params["a"] every step; optionally raises, returns a wrong shape
+    or NaN at a given step (params fail_at, shape_at, nan_at)."""
+
+    def __init__(self, params, info):
+        self.a = [float(x) for x in params.get("a", [0.0, 0.0, 0.0])]
+        self.fail_at = params.get("fail_at", -1)
+        self.shape_at = params.get("shape_at", -1)
+        self.nan_at = params.get("nan_at", -1)
+        self.info = info
+
+    def act(self, obs):
+        if obs.step == self.fail_at:
+            return self._fail(obs)
+        if obs.step == self.shape_at:
+            return np.zeros(2)
+        if obs.step == self.nan_at:
+            return [float("nan"), 0.0, 0.0]
+        return np.array(self.a)
+
+    def _fail(self, obs):
+        raise ValueError(f"deliberate failure at step {obs.step}")
+
+
+class Modes:
+    """Holds still; its mode alternates every 10 steps (status() to events.csv)."""
+
+    def __init__(self, params, info):
+        self.k = 0
+
+    def act(self, obs):
+        self.k = obs.step
+        return (0.0, 0.0, 0.0)
+
+    def status(self):
+        return "even" if (self.k // 10) % 2 == 0 else "odd"
+
+
+class BadStatus:
+    def __init__(self, params, info):
+        pass
+
+    def act(self, obs):
+        return [0.0, 0.0, 0.0]
+
+    def status(self):
+        return 42
+
+
+class NoAct:
+    def __init__(self, params, info):
+        pass
+
+
+class BadInit:
+    def __init__(self, params, info):
+        raise RuntimeError("cannot build: " + str(sorted(params)))
+
+
+class Echo:
+    """Records what it was given (params, scenario_info, observations)."""
+
+    seen = []
+
+    def __init__(self, params, info):
+        Echo.seen = []
+        self.params, self.info = params, info
+
+    def act(self, obs):
+        Echo.seen.append((obs.step, obs.t, obs.p.copy(), obs.v.copy(), obs.sheep_ids.copy(), obs.sheep_p.copy(),
+                          obs.sheep_v.copy(), obs.goal.copy(), obs.goal_radius))
+        return np.zeros(3)
+
+
+class Zero:
+    """The cheapest controller: the per-step cost of navigator.type python itself."""
+
+    def __init__(self, params, info):
+        self.zero = (0.0, 0.0, 0.0)
+
+    def act(self, obs):
+        return self.zero
