@@ -11,6 +11,11 @@ endif()
 
 option(SKYHERD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SKYHERD_BUILD_BENCH "Build the benchmarks" ON)
+option(SKYHERD_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; scripts/fuzz.sh)" OFF)
+# The sheep model's pair kernel: an AVX2 build of its vector loops besides the
+# baseline x86-64 (SSE2) one, chosen at run time where the CPU has AVX2 (same
+# bits either way; docs/performance.md). OFF: the baseline loops only.
+option(SKYHERD_VECTOR_AVX2 "Pair kernel: add AVX2 loops, chosen at run time" ON)
 include(GNUInstallDirs)
 
 # The static libraries also go into shared objects: the Python package's
@@ -25,6 +30,14 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(SKYHERD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SKYHERD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SKYHERD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +58,7 @@ enable_testing()
 add_subdirectory(core)
 add_subdirectory(agents)
 add_subdirectory(engine)
+add_subdirectory(world)
 add_subdirectory(audit)
 add_subdirectory(controllers)
 add_subdirectory(sim)
@@ -67,6 +81,9 @@ add_subdirectory(examples/cpp_navigator)
 add_subdirectory(tests)
 if(SKYHERD_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SKYHERD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(cmake/install.cmake)  # cmake --install: headers, libraries, the CLI, find_package(skyherd)

@@ -33,6 +33,7 @@ int run_audit(const AuditArgs& a) {
   try {
     OutputRequest out{"audit", {a.trajectory}, a.overwrite};
     if (!a.settings.scenario.empty()) out.inputs.push_back(a.settings.scenario);
+    if (!a.settings.profile_file.empty()) out.inputs.push_back(a.settings.profile_file);
     check_replaceable_output(a.out, out);  // before the audit's work
     const AuditPlan plan = plan_audit(a.settings);
     const AuditReport r = audit_trajectory_file(a.trajectory, plan);
@@ -43,7 +44,9 @@ int run_audit(const AuditArgs& a) {
     // Human lines on stderr: stdout stays for machine-readable output.
     std::cerr << "audit: " << a.trajectory << ": " << r.samples << " samples of " << r.agents << " agents: "
               << (r.clean() ? "clean" : std::to_string(r.violations()) + " violations") << "\n  "
-              << counts_line(r) << "\nskyherd audit: wrote " << a.out << ": " << describe_contents(a.out) << "\n";
+              << counts_line(r) << "\n"
+              << (profiles_summary_line(r).empty() ? "" : "  " + profiles_summary_line(r) + "\n")
+              << "skyherd audit: wrote " << a.out << ": " << describe_contents(a.out) << "\n";
     return r.clean() ? 0 : 1;
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
@@ -101,6 +104,16 @@ void add_audit_command(CLI::App& app, std::function<int()>* action) {
   cmd->add_option("--closest-pairs", s.closest_pairs, "Number of closest pairs listed")->capture_default_str();
   cmd->add_option("--max-events", s.max_events, "Events kept in the outputs (counts are always complete)")
       ->capture_default_str();
+  cmd->add_option("--profile", s.profiles,
+                  "Separation profile to check and count (repeatable): a built-in NAME (contact, "
+                  "near_mid_air_collision, loss_of_separation, well_clear) or NAME=KIND:V1[,V2[,V3]]"
+                  "[,persist=M/N][,above=Z] with KIND sphere (distance), cylinder or ellipsoid (horizontal, "
+                  "vertical), well_clear (horizontal, vertical, tau), in m and s. Without --profile and "
+                  "--profiles the built-ins are reported, not counted (docs/audit.md)")
+      ->allow_extra_args(false);  // one value per --profile, so a later positional stays one
+  cmd->add_option("--profiles", s.profile_file,
+                  "Profile file (YAML: separation profiles and drone-show caps, counted), e.g. "
+                  "audit/profiles/drone_show.yaml");
   cmd->callback([a, action] { *action = [a] { return run_audit(*a); }; });
 }
 

@@ -5,10 +5,12 @@ find_package(yaml-cpp REQUIRED)
 add_library(skyherd_scenarios STATIC
   schema.cpp
   locations.cpp
+  yaml_read.cpp
   yaml_loader.cpp
   yaml_writer.cpp
   checks.cpp
   controller_keys.cpp
   placement.cpp
-  sweep_io.cpp)
+  sweep_io.cpp
+  yaml_tree.cpp)
 target_link_libraries(skyherd_scenarios PUBLIC skyherd_core PRIVATE yaml-cpp)

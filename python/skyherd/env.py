@@ -87,7 +87,9 @@ class HerdingEnv(_Env):
         self.observation_space = Box(low, high, dtype=np.float64)
         self.action_space = Box(-1.0, 1.0, shape=(3,), dtype=np.float32)
         self.n_sheep = n
-        self._render_size = tuple(render_size)
+        w, h = render_size  # checked as render.width and render.height are (ScenarioError)
+        self._render_scenario = (_scenario(self.scenario, {"render.width": int(w), "render.height": int(h)})
+                                 if render_mode == "rgb_array" else None)
         self._renderer = None
         self._distance_m = 0.0
         self._ended = True
@@ -126,8 +128,7 @@ class HerdingEnv(_Env):
         if self.render_mode != "rgb_array":
             return None
         if self._renderer is None:
-            w, h = self._render_size
-            self._renderer = _core._FrameRenderer(self.scenario, int(w), int(h))
+            self._renderer = _core._FrameRenderer(self._render_scenario)
         return self._renderer.render(self.sim)
 
     def close(self):

@@ -15,56 +15,6 @@ namespace py = pybind11;
 namespace skyherd::python {
 namespace {
 
-// The structured parts of an InputError: "FILE:LINE:COL: key.path: what is
-// wrong (what is allowed)".
-struct InputErrorParts {
-  std::string file, key, problem, allowed;
-  int line = 0, column = 0;
-};
-
-// Read back from the message's one format (core/errors.hpp).
-InputErrorParts parts_of(const InputError& e) {
-  InputErrorParts p;
-  std::string rest = e.what();
-  // FILE:LINE:COL: (FILE may hold ':'; LINE and COL are digits)
-  const size_t head = rest.find(": ");
-  if (head != std::string::npos) {
-    const std::string loc = rest.substr(0, head);
-    const size_t c2 = loc.rfind(':');
-    const size_t c1 = c2 == std::string::npos || c2 == 0 ? std::string::npos : loc.rfind(':', c2 - 1);
-    auto digits = [](const std::string& x) {
-      return !x.empty() && x.find_first_not_of("0123456789") == std::string::npos;
-    };
-    if (c1 != std::string::npos && digits(loc.substr(c1 + 1, c2 - c1 - 1)) && digits(loc.substr(c2 + 1))) {
-      p.file = loc.substr(0, c1);
-      p.line = std::stoi(loc.substr(c1 + 1, c2 - c1 - 1));
-      p.column = std::stoi(loc.substr(c2 + 1));
-      rest = rest.substr(head + 2);
-      const size_t key_end = rest.find(": ");
-      if (key_end != std::string::npos && rest.find(' ') >= key_end) {
-        p.key = rest.substr(0, key_end);
-        rest = rest.substr(key_end + 2);
-      }
-    }
-  }
-  // "what is wrong (what is allowed)": the last parenthesis at the end.
-  if (!rest.empty() && rest.back() == ')') {
-    int depth = 0;
-    for (size_t i = rest.size(); i-- > 0;) {
-      if (rest[i] == ')') ++depth;
-      if (rest[i] == '(' && --depth == 0) {
-        if (i > 0 && rest[i - 1] == ' ') {
-          p.allowed = rest.substr(i + 1, rest.size() - i - 2);
-          rest = rest.substr(0, i - 1);
-        }
-        break;
-      }
-    }
-  }
-  p.problem = rest;
-  return p;
-}
-
 py::dict summary_dict(const RunSummary& r) {
   py::dict d = py::module_::import("json").attr("loads")(r.summary_json);
   return d;
@@ -88,14 +38,15 @@ PYBIND11_MODULE(_core, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      const InputErrorParts parts = parts_of(e);
+      // The fields of the one structured error (core/errors.hpp); str() is
+      // the CLI's line.
       py::object exc = py::reinterpret_borrow<py::object>(scenario_error)(py::str(e.what()));
-      exc.attr("file") = parts.file;
-      exc.attr("line") = parts.line;
-      exc.attr("column") = parts.column;
-      exc.attr("key") = parts.key;
-      exc.attr("message") = parts.problem;
-      exc.attr("allowed") = parts.allowed;
+      exc.attr("file") = e.file();
+      exc.attr("line") = e.line();
+      exc.attr("column") = e.column();
+      exc.attr("key") = e.key();
+      exc.attr("message") = e.problem();
+      exc.attr("allowed") = e.allowed();
       PyErr_SetObject(scenario_error.ptr(), exc.ptr());
     } catch (const ControllerError& e) {
       controller_error(e.what());

@@ -13,12 +13,10 @@ namespace {
 
 class FrameRenderer {
  public:
-  FrameRenderer(const Scenario& s, int width, int height) : info_(scene_info_of(s)), rs_(s.render) {
-    rs_.width = width;
-    rs_.height = height;
+  // s.render holds the frame size (checked by the schema, as every render.*
+  // key: HerdingEnv passes render_size as render.width/height overrides).
+  explicit FrameRenderer(const Scenario& s) : info_(scene_info_of(s)), rs_(s.render) {
     rs_.trail_s = 0;  // one state: no history to draw trails from
-    const std::string problem = render_settings_problem(rs_);
-    if (!problem.empty()) throw py::value_error(problem);
   }
 
   // Forget the framing: the next frame frames the scene anew (after a reset).
@@ -61,7 +59,7 @@ class FrameRenderer {
 
 void bind_frame_renderer(py::module_& m) {
   py::class_<FrameRenderer>(m, "_FrameRenderer", "The current state as an RGB frame (OSMesa)")
-      .def(py::init<const Scenario&, int, int>(), py::arg("scenario"), py::arg("width"), py::arg("height"))
+      .def(py::init<const Scenario&>(), py::arg("scenario"))
       .def("reset", &FrameRenderer::reset)
       .def("render", &FrameRenderer::render, py::arg("sim"));
 }
