@@ -135,6 +135,7 @@ class Reader {
     ControllerParams params = std::get<ControllerParams>(map.get(*s_));
     params[name] = param_value(map, path, n, at, src);
     (*where_)[path] = at;
+    where_->emplace(map.path, at);  // the map is given (finish_scenario defaults only absent keys)
     map.set(*s_, params);
   }
 
@@ -172,6 +173,8 @@ class Reader {
 
   ControllerParams param_map(const Entry& e, const YAML::Node& n, const Loc& at, const Source& src) {
     yaml::for_each_pair(n, e.path, at, src, schema::allowed(e), [&](const yaml::Pair& p) {
+      if (!schema::is_param_name(p.name))
+        fail(p.key_at, p.path, "'" + p.name + "' is not a parameter name", schema::allowed(e));
       yaml::check_tag(p.value, p.value_at, p.path);
       param(e, p.name, p.value, p.value_at, src);
     });
@@ -303,7 +306,10 @@ void apply_override(const std::string& text, int index, Reader* reader) {
   const std::string path = trim(text.substr(0, eq));
   if (path.empty()) fail(start, "(override)", "no key before '='", "key.path=value, e.g. seed=3");
   std::string param;
-  if (!schema::find(path) && !schema::is_section(path) && !schema::param_map_of(path, &param)) {
+  const schema::Entry* param_map = schema::find(path) ? nullptr : schema::param_map_of(path, &param);
+  if (param_map && !schema::is_param_name(param))
+    fail(start, path, "'" + param + "' is not a parameter name", schema::allowed(*param_map));
+  if (!schema::find(path) && !schema::is_section(path) && !param_map) {
     const std::string near = schema::closest(path, schema::all_paths());
     fail(start, path, "unknown key",
          near.empty() ? "the keys are listed in docs/scenario_format.md"

@@ -145,12 +145,12 @@ TEST(ControllerKeys, AMissingModuleFileIsReportedAtItsKey) {
 TEST(ControllerKeys, RequiredWhenTheTypeUsesThem) {
   const Folder f(test::replace_first(kPython, "    class: Ctrl\n", ""));
   const std::string e = error_of(f.scenario());
-  EXPECT_TRUE(contains(e, ":18:5: navigator.python.class: missing required key (needed when navigator.type is python"))
+  EXPECT_TRUE(contains(e, ":19:5: navigator.python.class: missing required key (needed when navigator.type is python"))
       << e;
   // The keys are read whatever the type (a sweep can switch to python), and needed only for it.
   EXPECT_EQ(error_of(f.scenario(), {"navigator.type=centroid"}), "");
   const std::string plugin = error_of(f.scenario(), {"navigator.type=plugin"});
-  EXPECT_TRUE(contains(plugin, ":15:1: navigator.plugin.path: missing required key (needed when navigator.type is plugin"))
+  EXPECT_TRUE(contains(plugin, ":16:3: navigator.plugin.path: missing required key (needed when navigator.type is plugin"))
       << plugin;
 }
 
