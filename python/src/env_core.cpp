@@ -3,6 +3,7 @@
 // observation, and the quantities the reward is made of. Python then only
 // combines a few floats, which is what makes 50,000 steps/s reachable.
 #include <pybind11/numpy.h>
+#include <pybind11/stl.h>  // std::optional seeds
 
 #include "python/src/py_simulation.hpp"
 

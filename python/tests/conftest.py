@@ -42,3 +42,11 @@ def set_args(sets):
     for s in sets:
         out += ["--set", s]
     return out
+
+
+def one_sheep_text():
+    """The paper scenario's YAML with one sheep at [0, 0, 30] (explicit
+    placement: the clusters' keys are refused once the type is explicit)."""
+    text = PAPER.read_text()
+    start, end = text.index("  placement:\n"), text.index("\n\nnavigator:")
+    return text[:start] + "  placement:\n    type: explicit\n    positions: [[0, 0, 30]]\n" + text[end + 1:]

@@ -3,6 +3,7 @@ bridge) and in skyherd.Simulation (the package's own interpreter): the same
 contract, caps, recorders and determinism as the built-in navigators, and
 clear errors for bad controllers (exit status 6, no run directory)."""
 
+import csv
 import json
 import sys
 
@@ -23,15 +24,21 @@ def run(exe, tmp_path, name, sets, expect=0):
     return out, r
 
 
+def mode_changes(run_dir):
+    with open(run_dir / "events.csv", newline="") as f:
+        return [row for row in csv.DictReader(f) if row["kind"] == "mode_change"]
+
+
 def test_the_numpy_port_of_centroid_gives_the_builtin_trajectory_bit_for_bit(skyherd_bin, tmp_path):
     # the port does the C++ floating-point operations in their order: the same bytes
-    base = ["duration=40"]
+    # started among the sheep: "hold", then "drive" (the paper's start gives "drive" only)
+    base = ["duration=40", "navigator.start=[0, -20, 30]"]
     builtin, _ = run(skyherd_bin, tmp_path, "centroid", base + ["navigator.type=centroid"])
     port, _ = run(skyherd_bin, tmp_path, "port", base + PORT_SETS)
     assert (builtin / "trajectory.csv").read_bytes() == (port / "trajectory.csv").read_bytes()
     # its status() gives the same modes at the same steps
     assert (builtin / "events.csv").read_bytes() == (port / "events.csv").read_bytes()
-    modes = {line.split(",")[8] for line in (port / "events.csv").read_text().splitlines() if ",mode_change," in line}
+    modes = {row["detail"] for row in mode_changes(port)}
     assert len(modes) >= 2  # the run changes mode: the comparison covers status()
     summary = json.loads((port / "summary.json").read_text())
     assert summary["controller"] == "python" and summary["navigator_saturations"] == 0
@@ -90,10 +97,9 @@ def test_params_reach_the_constructor_typed(tmp_path):
 
 def test_status_modes_go_to_events_csv(skyherd_bin, tmp_path):
     out, _ = run(skyherd_bin, tmp_path, "modes", ["duration=1.8"] + python_navigator(BEHAVIOURS, "Modes"))
-    changes = [line.split(",") for line in (out / "events.csv").read_text().splitlines() if ",mode_change," in line]
+    changes = [(row["step"], row["detail"]) for row in mode_changes(out)]
     # "even" at step 0, then a change every 10 steps: 10 odd, 20 even (30 is the last state, 1.8 s)
-    assert [(c[0], c[8].split(" ")[0]) for c in changes] == [("0", "->even"), ("10", "even->odd"), ("20", "odd->even"),
-                                                             ("30", "even->odd")]
+    assert changes == [("0", "->even"), ("10", "even->odd"), ("20", "odd->even"), ("30", "even->odd")]
 
 
 def test_same_controller_same_bytes(skyherd_bin, tmp_path):

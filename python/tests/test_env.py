@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import skyherd
-from conftest import PAPER, REPO
+from conftest import PAPER, REPO, one_sheep_text
 from skyherd.env import HerdingEnv, Reward
 
 SHORT = {"duration": 3.0, "navigator.type": "idle"}
@@ -143,8 +143,8 @@ def test_reward_is_progress_minus_contacts_plus_success():
 
 def test_contact_penalty_counts_contacts_begun():
     # one resting sheep; the navigator flies into it: exactly one contact begins
-    env = HerdingEnv(PAPER, overrides={
-        "sheep.count": 1, "sheep.placement": "{type: explicit, positions: [[0, 0, 30]]}",
+    env = HerdingEnv(one_sheep_text(), overrides={
+        "sheep.count": 1,
         "sheep.model": "{w_coh: 0, w_sep: 0, w_ali: 0, w_esc: 0}",
         "navigator.start": [1.5, 0, 30], "navigator.type": "idle", "duration": 3},
         reward=Reward(progress=0.0, contact=5.0, success=0.0))

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import skyherd
-from conftest import PAPER, REPO, run_cli, set_args
+from conftest import PAPER, REPO, one_sheep_text, run_cli, set_args
 
 RANDOM = REPO / "scenarios" / "random_dispersed.yaml"
 
@@ -153,8 +153,8 @@ def test_contacts_of_the_step():
     # one resting sheep (every weight of its model 0) and the navigator 1.5 m
     # from it, pushed towards it: their contact is one pair, as deep as the
     # positions say (2 r_indiv - distance)
-    sc = skyherd.load_scenario(PAPER, {
-        "sheep.count": 1, "sheep.placement": "{type: explicit, positions: [[0, 0, 30]]}",
+    sc = skyherd.load_scenario(one_sheep_text(), {
+        "sheep.count": 1,
         "sheep.model": "{w_coh: 0, w_sep: 0, w_ali: 0, w_esc: 0}",
         "navigator.start": [1.5, 0, 30], "navigator.type": "idle", "duration": 6})
     sim = skyherd.Simulation(sc)
