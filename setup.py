@@ -39,4 +39,7 @@ class CMakeBuild(build_ext):
         shutil.copyfile(built, target)
 
 
-setup(ext_modules=[Extension("skyherd._core", sources=[])], cmdclass={"build_ext": CMakeBuild})
+# setuptools' own files in build-setuptools/, not in CMake's build/ or python/.
+os.makedirs(SOURCE / "build-setuptools", exist_ok=True)
+setup(ext_modules=[Extension("skyherd._core", sources=[])], cmdclass={"build_ext": CMakeBuild},
+      options={"build": {"build_base": "build-setuptools"}, "egg_info": {"egg_base": "build-setuptools"}})

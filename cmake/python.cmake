@@ -29,6 +29,14 @@ if(Python3_EXECUTABLE)
     endif()
   endif()
 endif()
+# A tree first configured before the packages were installed turns the
+# package on once they are (scripts/test.sh installs them, then rebuilds);
+# -DSKYHERD_PYTHON=OFF given at the first configure stays off.
+if(NOT DEFINED CACHE{SKYHERD_PYTHON})
+  set(SKYHERD_PYTHON_AUTO ON CACHE INTERNAL "SKYHERD_PYTHON follows what is found")
+elseif(SKYHERD_PYTHON_AUTO AND NOT SKYHERD_PYTHON AND skyherd_python_default)
+  set(SKYHERD_PYTHON ON CACHE BOOL "Build the Python package and the python navigator's bridge" FORCE)
+endif()
 option(SKYHERD_PYTHON "Build the Python package and the python navigator's bridge" ${skyherd_python_default})
 if(SKYHERD_PYTHON)
   if(NOT Python3_FOUND OR NOT pybind11_FOUND)

@@ -7,6 +7,10 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh build
 (cd build && ctest --output-on-failure -j "$(nproc)")
+# The Python package (pytest), then cmake --install, pip install and the
+# out-of-tree C++ example against the installed package (docs/python.md, docs/plugins.md).
+scripts/test_python.sh build
+scripts/test_install.sh build
 # skyherd batch on a real one-node Slurm cluster (installs slurm/munge if missing; needs root).
 if [ "$(id -u)" -eq 0 ] && [ "${SKYHERD_SKIP_SLURM:-0}" != 1 ]; then
   SKYHERD_BIN=build/skyherd scripts/test_slurm.sh

@@ -8,6 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD="${1:-build}"
+REPO="$PWD"
+BUILD_ABS=$(cd "$BUILD" && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/skyherd_install.XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 PREFIX="$WORK/prefix"
@@ -34,5 +36,30 @@ if [ -n "$PY" ] && [ -d "$PREFIX/lib" ]; then
     (cd "$WORK" && PYTHONPATH="$SITE" "$PY" -c "import skyherd, skyherd.env; print('installed package:', skyherd.__file__)")
   fi
 fi
-echo "the installed plugin's run, its events and the driven Simulation equal the built-in centroid's"
-echo "test_install: 3 passed, 0 failed"
+# navigator.type python through the installed CLI and its installed bridge.
+"$SKYHERD" run examples/python/centroid_port.yaml --out "$WORK/port" -q "${SETS[@]}" \
+  --set navigator.start=[0,30,35] >/dev/null 2>&1
+"$SKYHERD" run examples/python/centroid_port.yaml --out "$WORK/port_builtin" -q "${SETS[@]}" \
+  --set navigator.start=[0,30,35] --set navigator.type=centroid >/dev/null 2>&1
+cmp "$WORK/port/trajectory.csv" "$WORK/port_builtin/trajectory.csv"
+
+# pip install . into a fresh virtual environment, offline (Debian's setuptools
+# and wheel, numpy from the system site packages), reusing this build tree.
+if [ -n "$PY" ] && "$PY" -c "import ensurepip, setuptools, wheel" 2>/dev/null; then
+  "$PY" -m venv --system-site-packages "$WORK/venv"
+  SKYHERD_BUILD_DIR="$BUILD_ABS" "$WORK/venv/bin/pip" install -q --no-index --no-build-isolation . >/dev/null
+  rm -rf build-setuptools
+  (cd "$WORK" && "$WORK/venv/bin/python" -c "
+import skyherd
+assert skyherd.__file__.startswith('$WORK/venv/'), skyherd.__file__
+sim = skyherd.Simulation(skyherd.load_scenario('$REPO/scenarios/paper_dispersed.yaml', {'duration': 0.6}))
+while sim.step():
+    pass
+assert sim.summary()['steps'] == 10
+print('pip-installed package:', skyherd.__file__)")
+  echo "test_install: 5 passed, 0 failed"
+else
+  echo "test_install: pip install skipped (needs python3-venv, python3-setuptools, python3-wheel)"
+  echo "test_install: 4 passed, 0 failed"
+fi
+echo "the installed plugin's and python port's runs, the plugin's events and the driven Simulation equal the built-in centroid's"
