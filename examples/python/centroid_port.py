@@ -1,7 +1,7 @@
 """The `centroid` baseline (controllers/centroid_navigator.cpp, docs/baselines.md)
 as a skyherd Python controller: a numpy port doing the same floating-point
 operations in the same order, so its trajectory equals the built-in one bit
-for bit (python/tests/test_controller_port.py checks it).
+for bit (python/tests/test_controllers_cli.py checks it).
 
     navigator:
       type: python

@@ -4,7 +4,7 @@ built-in ones, its params as keys; a failing controller is a failed run
 
 import csv
 
-from conftest import CONTROLLERS, PAPER, PORT, run_cli
+from conftest import BUILD, CONTROLLERS, PAPER, PORT, run_cli
 
 BEHAVIOURS = CONTROLLERS / "behaviours.py"
 
@@ -88,3 +88,27 @@ trajectories: true
     ids = [row["id"] for row in rows(tmp_path / "b")]
     a, b = (tmp_path / "b" / "runs" / i / "trajectory.csv" for i in ids)
     assert a.read_bytes() == b.read_bytes()
+
+
+def test_batch_records_a_failing_plugin_and_goes_on(skyherd_bin, tmp_path):
+    # a test plugin that fails at step 4 on one axis with the built-in centroid
+    failing = BUILD / "tests" / "plugins" / "libskyherd_test_plugin_constant.so"
+    sweep = tmp_path / "plugins.yaml"
+    sweep.write_text(f"""base: {PAPER}
+seeds: 2
+axes:
+  navigator.type: [plugin, centroid]
+set:
+  duration: 3
+  navigator.plugin.path: {failing}
+  navigator.plugin.params.fail_at_step: 4
+""")
+    r = run_cli(skyherd_bin, "batch", sweep, "--out", tmp_path / "b", "-j", "2")
+    assert r.returncode == 0, r.stderr
+    results = rows(tmp_path / "b")
+    assert sorted((row["navigator.type"], row["status"]) for row in results) == [
+        ("centroid", "ok"), ("centroid", "ok"), ("plugin", "failed"), ("plugin", "failed")]
+    for row in results:
+        if row["status"] == "failed":
+            error = (tmp_path / "b" / "runs" / row["id"] / "error.txt").read_text()
+            assert error.startswith("controller failed: ") and "at step 4 (t = 0.24 s): act() failed" in error
