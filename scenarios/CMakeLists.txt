@@ -9,6 +9,7 @@ add_library(skyherd_scenarios STATIC
   yaml_loader.cpp
   yaml_writer.cpp
   checks.cpp
+  controller_keys.cpp
   placement.cpp
   sweep_io.cpp
   yaml_tree.cpp)

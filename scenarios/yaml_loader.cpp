@@ -3,9 +3,12 @@
 // each map's pairs, scalars by the YAML 1.2 core schema (plain scalars only
 // for numbers and bools; 14.0 is not an integer; only true/false are bools).
 #include <algorithm>
+#include <filesystem>
 
 #include "core/errors.hpp"
+#include "core/number_parse.hpp"
 #include "scenarios/checks.hpp"
+#include "scenarios/controller_keys.hpp"
 #include "scenarios/locations.hpp"
 #include "scenarios/scenario_io.hpp"
 #include "scenarios/schema.hpp"
@@ -32,6 +35,15 @@ Vec3 read_vec3(const YAML::Node& n, const std::string& path, const Loc& at, cons
     ++i;
   }
   return v;
+}
+
+// A file path as given in src: relative to a scenario file's folder, or for
+// an override to the current directory; absolute and normalised ("" stays).
+std::string absolute_path(const std::string& path, const Source& src) {
+  if (path.empty()) return path;
+  std::filesystem::path p(path);
+  if (p.is_relative() && src.override_index == 0) p = std::filesystem::path(src.name).parent_path() / p;
+  return std::filesystem::absolute(p).lexically_normal().string();
 }
 
 // "unknown key" with a suggestion: the closest key of the same map, else the
@@ -98,16 +110,77 @@ class Reader {
                      const Loc& v_at) { key(full, v, v_at, src); });
   }
 
-  // A key of the schema: a leaf or a section.
+  // A key of the schema: a leaf, a section, or one parameter of a ParamMap
+  // ("navigator.python.params.gain", from an override).
   void key(const std::string& path, const YAML::Node& n, const Loc& at, const Source& src) {
     yaml::check_tag(n, at, path);
     const Entry* e = schema::find(path);
-    if (!e) return section(n, path, at, src);
+    std::string name;
+    if (!e) {
+      if (const Entry* map = schema::param_map_of(path, &name)) return param(*map, name, n, at, src);
+      return section(n, path, at, src);
+    }
     (*where_)[path] = at;
     e->set(*s_, value(*e, n, at, src));
   }
 
  private:
+  // One controller parameter, merged into its map (an override replaces one
+  // value and keeps the others).
+  void param(const Entry& map, const std::string& name, const YAML::Node& n, const Loc& at,
+             const Source& src) {
+    const std::string path = schema::join(map.path, name);
+    if (!schema::is_param_name(name))
+      fail(at, path, "'" + name + "' is not a parameter name", schema::allowed(map));
+    ControllerParams params = std::get<ControllerParams>(map.get(*s_));
+    params[name] = param_value(map, path, n, at, src);
+    (*where_)[path] = at;
+    where_->emplace(map.path, at);  // the map is given (finish_scenario defaults only absent keys)
+    map.set(*s_, params);
+  }
+
+  // A parameter's value by its YAML spelling: an integer, a real, true/false,
+  // a list of numbers, else a string.
+  ControllerParam param_value(const Entry& map, const std::string& path, const YAML::Node& n,
+                              const Loc& at, const Source& src) {
+    const std::string allowed = schema::allowed(map);
+    ControllerParam p;
+    if (n.IsSequence()) {
+      p.type = ControllerParam::Type::NumberList;
+      for (const yaml::Item& item : yaml::items_of(n, path, at, src, "a list of finite numbers"))
+        p.list.push_back(yaml::read_number(item.value, item.path, item.at, "a list of finite numbers"));
+      return p;
+    }
+    if (!n.IsScalar())
+      yaml::expected(at, path, "a number, integer, true/false, string or list of numbers", n, allowed);
+    const NumberSyntax kind =
+        yaml::is_plain_scalar(n) ? number_syntax(n.Scalar()) : NumberSyntax::None;
+    if (kind == NumberSyntax::Integer) {
+      p.type = ControllerParam::Type::Int;
+      p.i = yaml::read_int(n, path, at, "an integer from -2^63 to 2^63-1");
+    } else if (kind != NumberSyntax::None) {
+      p.type = ControllerParam::Type::Number;
+      p.x = yaml::read_number(n, path, at, allowed);
+    } else if (yaml::is_plain_scalar(n) && (n.Scalar() == "true" || n.Scalar() == "false")) {
+      p.type = ControllerParam::Type::Bool;
+      p.b = n.Scalar() == "true";
+    } else {
+      p.type = ControllerParam::Type::String;
+      p.s = n.Scalar();
+    }
+    return p;
+  }
+
+  ControllerParams param_map(const Entry& e, const YAML::Node& n, const Loc& at, const Source& src) {
+    yaml::for_each_pair(n, e.path, at, src, schema::allowed(e), [&](const yaml::Pair& p) {
+      if (!schema::is_param_name(p.name))
+        fail(p.key_at, p.path, "'" + p.name + "' is not a parameter name", schema::allowed(e));
+      yaml::check_tag(p.value, p.value_at, p.path);
+      param(e, p.name, p.value, p.value_at, src);
+    });
+    return std::get<ControllerParams>(e.get(*s_));
+  }
+
   Value value(const Entry& e, const YAML::Node& n, const Loc& at, const Source& src) {
     const std::string allowed = schema::allowed(e);
     switch (e.kind) {
@@ -138,6 +211,11 @@ class Reader {
         return cluster_list(e, n, at, src);
       case Kind::DoubleList:
         return number_list(e, n, at, src);
+      case Kind::String:
+        if (!n.IsScalar()) yaml::expected(at, e.path, "a string", n, allowed);
+        return e.file_path ? absolute_path(n.Scalar(), src) : n.Scalar();
+      case Kind::ParamMap:
+        return param_map(e, n, at, src);
     }
     return {};
   }
@@ -227,7 +305,11 @@ void apply_override(const std::string& text, int index, Reader* reader) {
          "key.path=value, e.g. sheep.count=30");
   const std::string path = trim(text.substr(0, eq));
   if (path.empty()) fail(start, "(override)", "no key before '='", "key.path=value, e.g. seed=3");
-  if (!schema::find(path) && !schema::is_section(path)) {
+  std::string param;
+  const schema::Entry* param_map = schema::find(path) ? nullptr : schema::param_map_of(path, &param);
+  if (param_map && !schema::is_param_name(param))
+    fail(start, path, "'" + param + "' is not a parameter name", schema::allowed(*param_map));
+  if (!schema::find(path) && !schema::is_section(path) && !param_map) {
     const std::string near = schema::closest(path, schema::all_paths());
     fail(start, path, "unknown key",
          near.empty() ? "the keys are listed in docs/scenario_format.md"
@@ -255,6 +337,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& name,
   for (size_t i = 0; i < overrides.size(); ++i)
     apply_override(overrides[i], static_cast<int>(i) + 1, &reader);
   finish_scenario(&s, where);
+  check_controller_keys(s, where);
   s.source_path = name;
   return s;
 }

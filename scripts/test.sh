@@ -8,6 +8,10 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh build
 (cd build && ctest --output-on-failure -j "$(nproc)")
+# The Python package (pytest), then cmake --install, pip install and the
+# out-of-tree C++ example against the installed package (docs/python.md, docs/plugins.md).
+scripts/test_python.sh build
+scripts/test_install.sh build
 # skyherd batch on a real one-node Slurm cluster (installs slurm/munge if missing; needs root).
 if [ "$(id -u)" -eq 0 ] && [ "${SKYHERD_SKIP_SLURM:-0}" != 1 ]; then
   SKYHERD_BIN=build/skyherd scripts/test_slurm.sh
@@ -19,10 +23,11 @@ if [ "${SKYHERD_SKIP_SANITIZE:-0}" != 1 ]; then
   # AddressSanitizer + UBSan and libFuzzer's coverage (SKYHERD_FUZZ=ON,
   # docs/fuzzing.md), in build-fuzz/. The suite runs under the sanitizers,
   # then each fuzz target searches from its corpus for SKYHERD_FUZZ_SECONDS
-  # (default 40; scripts/fuzz.sh SECONDS runs longer).
+  # (default 40; scripts/fuzz.sh SECONDS runs longer). Without the Python
+  # package and bridge: an embedded interpreter is not built for ASan.
   SKYHERD_FUZZ_DEPS_ONLY=1 scripts/fuzz.sh
   scripts/build.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DSKYHERD_FUZZ=ON -DSKYHERD_BUILD_BENCH=OFF
+    -DSKYHERD_FUZZ=ON -DSKYHERD_BUILD_BENCH=OFF -DSKYHERD_PYTHON=OFF
   (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      LSAN_OPTIONS=suppressions="$PWD/../scripts/lsan.supp" \
      ctest --output-on-failure -j "$(nproc)")
