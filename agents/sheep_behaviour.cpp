@@ -4,6 +4,7 @@
 
 #include "agents/sheep_model.hpp"
 #include "agents/strombom_sheep.hpp"
+#include "world/scenario_obstacles.hpp"
 
 namespace skyherd {
 
@@ -17,8 +18,12 @@ std::unique_ptr<SheepBehaviour> make_sheep_behaviour(const Scenario& s, SheepMod
     case SheepModelType::PositionOnly: {
       SheepModelParams m = s.sheep.model;
       m.tau_s = tau_s;
-      return std::make_unique<SheepModel>(m, s.sheep.limits, s.r_safe_m, s.sheep.sensing_radius_m,
-                                          type == SheepModelType::ReferenceVelocity);
+      auto model = std::make_unique<SheepModel>(m, s.sheep.limits, s.r_safe_m,
+                                                s.sheep.sensing_radius_m,
+                                                type == SheepModelType::ReferenceVelocity);
+      // Indexed for the sheep's one query radius, R_s.
+      model->set_obstacles(scenario_obstacle_set(s, s.sheep.sensing_radius_m));
+      return model;
     }
     case SheepModelType::Strombom:
       return std::make_unique<StrombomSheep>(s.sheep.strombom, s.sheep.limits, tau_s,

@@ -99,8 +99,12 @@ void SheepModel::observe(const SheepPopulation& pop, int i, std::vector<int>* se
 }
 
 Vec3 SheepModel::finish(const SheepPopulation& pop, int i, const SheepTerms& t) const {
-  return track_velocity(limits_, reference_velocity(params_, t, alignment_), pop.v_mps[i],
-                        params_.tau_s);
+  Vec3 v_ref = reference_velocity(params_, t, alignment_);
+  // The obstacles it senses within R_s (none: v_ref keeps its bits).
+  if (obstacles_)
+    v_ref += params_.w_obs *
+             obstacles_->avoidance(pop.p_m[i], sensing_radius_m_, r_safe_m_, params_.delta_m);
+  return track_velocity(limits_, v_ref, pop.v_mps[i], params_.tau_s);
 }
 
 void SheepModel::accelerations(const SheepPopulation& pop, Vec3* a_out, double* min_pair_m) {

@@ -14,6 +14,7 @@
 #include "core/scenario.hpp"
 #include "core/spatial_grid.hpp"
 #include "core/vec.hpp"
+#include "world/obstacles.hpp"
 
 namespace skyherd {
 
@@ -103,6 +104,13 @@ class SheepModel : public LocalSheepBehaviour {
   void set_vector_path(VectorPath path);
   VectorPath vector_path() const { return vector_path_; }
 
+  // The static obstacles the sheep avoid (null: none, the paper's world):
+  // w_obs v_obs is added to v_ref (docs/model.md; an extension beyond the
+  // paper). v_obs depends on the sheep's own position only, so the model
+  // stays local and the internal model's reuse stays exact.
+  void set_obstacles(std::shared_ptr<const ObstacleSet> obstacles) { obstacles_ = std::move(obstacles); }
+  const ObstacleSet* obstacles() const { return obstacles_.get(); }
+
   const SheepModelParams& params() const { return params_; }
   const MotionLimits& limits() const { return limits_; }
   bool alignment() const { return alignment_; }
@@ -113,6 +121,7 @@ class SheepModel : public LocalSheepBehaviour {
   MotionLimits limits_;
   double r_safe_m_;
   double sensing_radius_m_;
+  std::shared_ptr<const ObstacleSet> obstacles_;
   void add_partners(const SheepPopulation& pop, int i, const int* js, int m);
   void sum_pairs_reference(const SheepPopulation& pop);
   // The default kernel: pairs by rank over a structure of arrays.

@@ -47,6 +47,7 @@ AuditConfig audit_config_for(const Scenario& s) {
   c.sheep_limits = s.sheep.limits;
   c.navigator_limits = s.navigator.limits;
   c.profiles = builtin_profiles(s.r_indiv_m, s.r_safe_m);
+  c.obstacles = s.obstacles;
   return c;
 }
 

@@ -279,6 +279,7 @@ std::int64_t AuditReport::violations() const {
     if (p.profile.counts_as_violation) v += p.events;
   if (config.drone_show_caps.counts_as_violation)
     for (const CheckResult& c : drone_show) v += c.count;
+  if (obstacles) v += obstacles->violations();
   return v;
 }
 
@@ -286,6 +287,7 @@ std::int64_t AuditReport::violations() const {
 
 struct Auditor::Impl {
   AuditConfig cfg;
+  std::unique_ptr<ObstacleAudit> obstacle_audit;  // with cfg.obstacles
   MotionLimits lim[2], lim_tol[2];  // by role: 0 sheep, 1 navigator
   double two_ri = 0, two_rs = 0;
 
@@ -1068,6 +1070,8 @@ void Auditor::Impl::take_profile_events(std::size_t k) {
 Auditor::Auditor(const AuditConfig& cfg) {
   validate(cfg);
   impl_ = std::make_unique<Impl>(cfg);
+  if (!cfg.obstacles.empty())
+    impl_->obstacle_audit = std::make_unique<ObstacleAudit>(cfg.obstacles, cfg.r_indiv_m, cfg.max_events);
 }
 
 Auditor::~Auditor() = default;
@@ -1089,6 +1093,7 @@ void Auditor::add_sample(double t_s, const std::vector<AgentSample>& agents) {
     m.rep.t_start_s = t_s;
     m.profile_first_pass();
   }
+  if (m.obstacle_audit) m.obstacle_audit->add_sample(t_s, agents);
   m.rep.t_end_s = t_s;
   ++m.n_samples;
   std::swap(m.prev, m.cur);
@@ -1124,6 +1129,7 @@ AuditReport Auditor::finish() {
   m.take_events(&m.near_runs);
   AuditReport& r = m.rep;
   r.samples = m.n_samples;
+  if (m.obstacle_audit) r.obstacles = m.obstacle_audit->finish();
   for (const auto& [key, d, t] : m.closest.sorted()) {
     PairMinimum pm;
     const int i = key_a(key), j = key_b(key);

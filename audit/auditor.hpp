@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "audit/obstacle_audit.hpp"
 #include "audit/separation_profile.hpp"
 #include "core/limits.hpp"
 #include "core/state.hpp"
@@ -72,6 +73,9 @@ struct AuditConfig {
   std::vector<SeparationProfile> profiles;
   // 7. Drone-show caps on every agent (each +inf: not checked).
   DroneShowCaps drone_show_caps;
+  // 8. Static obstacles (the scenario's): agent-obstacle clearance at and
+  // between samples (audit/obstacle_audit.hpp). Empty: not checked.
+  std::vector<ObstacleSpec> obstacles;
 };
 
 // Throws std::invalid_argument naming the first bad field.
@@ -196,10 +200,13 @@ struct AuditReport {
   std::vector<ProfileResult> profiles;
   // 7. Per DroneShowCap: agent-values over the cap (altitude: agent-samples).
   CheckResult drone_show[kDroneShowCaps];
+  // 8. With obstacles in the config: their contacts and clearance.
+  std::optional<ObstacleAuditResult> obstacles;
 
   // Contact and near-miss events at and between samples, speed, acceleration
   // and altitude violations; plus the events of the profiles and the
-  // drone-show caps whose counts_as_violation is set.
+  // drone-show caps whose counts_as_violation is set; and obstacle contact
+  // events at and between samples.
   std::int64_t violations() const;
   bool clean() const { return violations() == 0; }
   std::int64_t cap_violations() const { return speed.count + acceleration.count; }

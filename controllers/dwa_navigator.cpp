@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "agents/caps.hpp"
+#include "world/scenario_obstacles.hpp"
 
 namespace skyherd {
 
@@ -26,6 +27,10 @@ RolloutConfig rollout_config(const Scenario& s) {
   c.nav_tau_s = std::max(s.navigator.tau_s, c.dt_pred_s);
   c.r_indiv_m = s.r_indiv_m;
   c.altitude_floor_m = s.altitude_floor_m;
+  // Indexed for the largest query: the clearance critic's 2 r_safe (the
+  // feasibility test's 2 r_indiv is smaller).
+  c.obstacle_watch_m = 2.0 * std::max(s.r_safe_m, s.r_indiv_m);
+  c.obstacles = scenario_obstacle_set(s, c.obstacle_watch_m);
   return c;
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/dwa_params.hpp"
 #include "core/limits.hpp"
+#include "core/obstacle_spec.hpp"
 #include "core/render_settings.hpp"
 #include "core/vec.hpp"
 
@@ -22,6 +23,7 @@ struct SheepModelParams {
   double w_ali = 0;       // alignment weight [-]
   double w_esc = 0;       // evasion weight [m^3/s]
   double w_v = 0;         // virtual resting neighbours in the alignment mean [-]
+  double w_obs = 0;       // obstacle avoidance weight [m^3/s] (extension beyond the paper; docs/model.md)
   double delta_m = 0;     // smoothing of the inflated distance [m]
   double tau_s = 0;       // velocity-tracking time constant, >= dt [s]
 };
@@ -174,6 +176,9 @@ struct Scenario {
   SheepSpec sheep;
   NavigatorSpec navigator;
   int record_every = 1;      // write every k-th step to trajectory.csv
+  // Static obstacles (issue 14, docs/world.md): none by default, and then
+  // nothing of a run changes.
+  std::vector<ObstacleSpec> obstacles;
   // How the run is rendered (skyherd run --video, skyherd render): the
   // render: block. It does not change the simulation.
   RenderSettings render;

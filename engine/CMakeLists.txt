@@ -4,4 +4,4 @@
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_library(skyherd_engine STATIC physics_world.cpp contact_query.cpp bullet_detection.cpp)
-target_link_libraries(skyherd_engine PUBLIC skyherd_core PRIVATE PkgConfig::BULLET)
+target_link_libraries(skyherd_engine PUBLIC skyherd_core skyherd_world PRIVATE PkgConfig::BULLET)

@@ -28,7 +28,8 @@ void add_detection_objects(btCollisionWorld* world, btCollisionObject* objects, 
   ground->forceActivationState(ISLAND_SLEEPING);
 }
 
-void detect_contacts(btCollisionWorld* world, btCollisionDispatcher* dispatcher, std::vector<Contact>* out) {
+void detect_contacts(btCollisionWorld* world, btCollisionDispatcher* dispatcher, std::vector<Contact>* out,
+                     const ObstacleSet* obstacles, double r_indiv_m) {
   {
     const int m = dispatcher->getNumManifolds();
     btPersistentManifold** ms = dispatcher->getInternalManifoldPointer();
@@ -51,6 +52,16 @@ void detect_contacts(btCollisionWorld* world, btCollisionDispatcher* dispatcher,
     const int i0 = mf->getBody0()->getUserIndex();
     const int i1 = mf->getBody1()->getUserIndex();
     Contact c;
+    if (i0 < kGround || i1 < kGround) {  // an obstacle: user index -2 - k
+      const btCollisionObject* agent = i0 < kGround ? mf->getBody1() : mf->getBody0();
+      const int obstacle = obstacle_from_user_index(std::min(i0, i1));
+      const btVector3& o = agent->getWorldTransform().getOrigin();
+      c.a = std::max(i0, i1);
+      c.b = std::min(i0, i1);
+      c.depth_m = r_indiv_m - obstacle_signed_distance((*obstacles)[obstacle], Vec3(o.x(), o.y(), o.z()));
+      if (c.depth_m > 0) out->push_back(c);
+      continue;
+    }
     if (i0 == kGround || i1 == kGround) {
       c.a = i0 == kGround ? i1 : i0;
       c.b = kGround;

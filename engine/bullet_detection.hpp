@@ -52,7 +52,13 @@ void add_detection_objects(btCollisionWorld* world, btCollisionObject* objects, 
 // manifolds. After clearing, each touching pair has one fresh point at the
 // exact distance |c1 - c2| - 2 r (z - r for the ground). In bounce mode it
 // means no warm-starting for ground contacts; sphere pairs never had it.
+// With obstacles (user index <= -2, world/bullet_obstacles.hpp), Bullet finds
+// the touching agent-obstacle pairs and the depth is r_indiv minus the exact
+// signed distance from the agent's centre to the surface (world/obstacles.hpp:
+// Bullet's sphere-box depth is off when the centre is inside; docs/world.md);
+// a pair whose exact depth is not positive is no contact.
 void detect_contacts(btCollisionWorld* world, btCollisionDispatcher* dispatcher,
-                     std::vector<Contact>* out);
+                     std::vector<Contact>* out, const ObstacleSet* obstacles = nullptr,
+                     double r_indiv_m = 0);
 
 }  // namespace skyherd::engine_detail

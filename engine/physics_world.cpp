@@ -6,6 +6,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "engine/bullet_detection.hpp"
+#include "world/bullet_obstacles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -59,6 +60,9 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::unique_ptr<btRigidBody> ground_body;
 
+  // Static obstacles, detection only in both modes (the world's destructor
+  // runs first and unregisters them).
+  world_detail::BulletObstacles obstacle_objects;
   std::unique_ptr<btCollisionWorld> world;
   btDiscreteDynamicsWorld* dynamics = nullptr;  // == world in bounce mode
   std::vector<btCollisionObject*> agent;        // per agent, either mode
@@ -136,7 +140,9 @@ void PhysicsWorld::Impl::build_bounce_world(const WorldState& s) {
   world = std::move(dw);
 }
 
-void PhysicsWorld::Impl::detect() { engine_detail::detect_contacts(world.get(), &dispatcher, &contacts); }
+void PhysicsWorld::Impl::detect() {
+  engine_detail::detect_contacts(world.get(), &dispatcher, &contacts, cfg.obstacles.get(), cfg.r_indiv_m);
+}
 
 // Bullet must never see a NaN or inf (a non-finite AABB silently removes the
 // object from the simulation), so the engine stops first.
@@ -168,6 +174,8 @@ PhysicsWorld::PhysicsWorld(const EngineConfig& cfg, const WorldState& initial) {
   } else {
     impl_->build_detection_world(initial);
   }
+  if (cfg.obstacles)
+    world_detail::add_obstacle_objects(impl_->world.get(), *cfg.obstacles, &impl_->obstacle_objects);
   // Agents are always active, the ground never moves: skip its AABB.
   impl_->world->setForceUpdateAllAabbs(false);
   // The Dbvt re-inserts a leaf (and collides it against the tree, the main

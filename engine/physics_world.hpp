@@ -10,13 +10,16 @@
 
 #include "core/scenario.hpp"
 #include "core/state.hpp"
+#include "world/obstacles.hpp"
 
 namespace skyherd {
 
 inline constexpr int kGround = -1;
 
 // One touching pair at the current positions: centre distance below
-// 2 r_indiv (agent b = kGround: the sphere reaches below z = 0).
+// 2 r_indiv (agent b = kGround: the sphere reaches below z = 0; b <= -2: the
+// sphere touches obstacle obstacle_from_user_index(b), its centre closer than
+// r_indiv to the obstacle's surface).
 struct Contact {
   int a = 0;  // a < b for agent pairs
   int b = 0;
@@ -28,6 +31,10 @@ struct EngineConfig {
   double r_indiv_m = 0;
   int n_sheep = 0;  // agents 0..n-1 are sheep, n the navigator
   ContactResponse response = ContactResponse::None;
+  // Static obstacles (null: none): detection-only objects in both modes
+  // (agents pass through them; every touch is a contact), depths from the
+  // exact signed distance (docs/engine.md, "Obstacles").
+  std::shared_ptr<const ObstacleSet> obstacles;
 };
 
 class PhysicsWorld {
@@ -46,6 +53,7 @@ class PhysicsWorld {
   // touching pair, sorted by (a, b) lexicographically. Ground contacts are
   // {agent, kGround} and kGround = -1, so an agent's ground contact comes
   // right before its pairs: (0,1) (0,5) (1,kGround) (1,2) (2,kGround) ...
+  // Obstacle contacts {agent, -2 - k} come before an agent's ground contact.
   const std::vector<Contact>& contacts() const;
 
  private:

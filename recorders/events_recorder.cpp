@@ -4,12 +4,16 @@
 
 #include "core/number_format.hpp"
 #include "recorders/output_file.hpp"
+#include "world/scenario_obstacles.hpp"
 
 namespace skyherd {
 
 void EventsRecorder::start(const Scenario& s, const WorldState&) {
   clock_ = std::make_unique<StepClock>(s.dt_s);
   events_.clear();
+  obstacle_names_.clear();
+  if (const auto set = scenario_obstacle_set(s, 0))
+    for (int k = 0; k < set->size(); ++k) obstacle_names_.push_back(set->name(k));
 }
 
 void EventsRecorder::record(const StepRecord& r) {
@@ -24,9 +28,15 @@ void EventsRecorder::record(const StepRecord& r) {
 
 void EventsRecorder::finish(const RunOutcome& outcome) {
   if (outcome.contacts)
-    for (const ContactEvent& c : outcome.contacts->events())
+    for (const ContactEvent& c : outcome.contacts->events()) {
+      if (c.b < kGround) {  // obstacle -2 - k: named in the detail
+        events_.push_back({c.begin_step, "obstacle_contact", c.a, -1, c.end_step,
+                           format_number(c.max_depth_m), obstacle_names_[obstacle_from_user_index(c.b)]});
+        continue;
+      }
       events_.push_back({c.begin_step, c.b == kGround ? "ground_contact" : "contact", c.a,
                          c.b == kGround ? -1 : c.b, c.end_step, format_number(c.max_depth_m), ""});
+    }
   std::stable_sort(events_.begin(), events_.end(),
                    [](const Event& x, const Event& y) { return x.step < y.step; });
   std::string out = "step,t,kind,agent_a,agent_b,end_step,end_t,value,detail\n";

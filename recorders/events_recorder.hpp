@@ -1,7 +1,9 @@
 #pragma once
 // events.csv: contacts (begin, end, pair, deepest penetration), ground
 // contacts, the navigator's mode changes with their detail (cluster sizes,
-// ...) and the goal being reached, in step order. Header:
+// ...) and the goal being reached, in step order; with obstacles, agent-
+// obstacle contacts (kind obstacle_contact, agent_b empty, the obstacle's
+// name as the detail). Header:
 // step,t,kind,agent_a,agent_b,end_step,end_t,value,detail
 #include <cstdint>
 #include <memory>
@@ -15,7 +17,7 @@ namespace skyherd {
 
 struct Event {
   std::int64_t step = 0;
-  std::string kind;     // contact, ground_contact, mode_change, goal_reached
+  std::string kind;     // contact, ground_contact, obstacle_contact, mode_change, goal_reached
   int agent_a = -1;     // -1: not applicable
   int agent_b = -1;
   std::int64_t end_step = -1;
@@ -36,6 +38,7 @@ class EventsRecorder : public Recorder {
   std::string path_;
   std::unique_ptr<StepClock> clock_;
   std::vector<Event> events_;
+  std::vector<std::string> obstacle_names_;  // by index ("obstacle<k>" when unnamed)
 };
 
 }  // namespace skyherd

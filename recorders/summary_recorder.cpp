@@ -64,6 +64,15 @@ std::string summary_json(const Scenario& s, const RunOutcome& out, const AuditRe
   j["near_miss_events"] = safety.near_misses.events + safety.near_misses_between.events;
   j["cap_violations"] = safety.cap_violations();
   j["altitude_violations"] = safety.altitude.count;
+  // With obstacles only (a scenario without them keeps its bytes): the
+  // engine's agent-obstacle contact events (every step) and the audit's
+  // smallest clearance (at and between the samples).
+  if (!s.obstacles.empty() && safety.obstacles) {
+    std::int64_t obstacle_events = 0;
+    for (const ContactEvent& c : out.contacts->events()) obstacle_events += c.b < kGround;
+    j["obstacle_contact_events"] = obstacle_events;
+    j["min_obstacle_distance_m"] = safety.obstacles->min_clearance_m;
+  }
   j["audit_clean"] = safety.clean();
   j["navigator_replans"] = nav.replans;
   j["navigator_infeasible_replans"] = nav.infeasible_replans;

@@ -12,4 +12,4 @@ add_library(skyherd_scenarios STATIC
   placement.cpp
   sweep_io.cpp
   yaml_tree.cpp)
-target_link_libraries(skyherd_scenarios PUBLIC skyherd_core PRIVATE yaml-cpp)
+target_link_libraries(skyherd_scenarios PUBLIC skyherd_core PRIVATE skyherd_world yaml-cpp)

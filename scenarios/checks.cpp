@@ -11,6 +11,7 @@
 #include "scenarios/placement.hpp"
 #include "scenarios/point_index.hpp"
 #include "scenarios/schema.hpp"
+#include "world/obstacles.hpp"
 
 namespace skyherd {
 namespace {
@@ -229,6 +230,29 @@ std::vector<Vec3> placed_sheep(const Scenario& s, const Locations& where) {
   }
 }
 
+// Every agent starts clear of every obstacle: its body (radius r_indiv) does
+// not touch one (distance from its centre to the surface >= r_indiv). Blamed
+// on the obstacle's entry. An obstacle may hide the goal (docs/world.md).
+void check_obstacle_starts(const Scenario& s, const Locations& where,
+                           const std::vector<Vec3>& sheep) {
+  if (s.obstacles.empty()) return;
+  const ObstacleSet set(s.obstacles, 0);  // valid: the reader checked every field
+  const int n = static_cast<int>(sheep.size());
+  for (int i = 0; i <= n; ++i) {
+    const Vec3& p = i == n ? s.navigator.start_m : sheep[i];
+    int k = -1;
+    const double d = set.clearance(p, s.r_indiv_m, &k);
+    if (k < 0 || d >= s.r_indiv_m) continue;
+    const std::string key = "obstacles[" + std::to_string(k) + "]";
+    const std::string who = i == n ? "the navigator start " + vec(p)
+                                   : "sheep " + std::to_string(i) + " at " + vec(p);
+    fail(locate(where, key), key,
+         who + (d < 0 ? " is inside obstacle " : " is " + approx_m(d) + " from obstacle ") +
+             set.name(k) + (d < 0 ? "" : ", closer than r_indiv = " + m(s.r_indiv_m)),
+         "every agent starts at least r_indiv from every obstacle's surface");
+  }
+}
+
 void check_initial_bodies(const Scenario& s, const Locations& where) {
   const std::vector<Vec3> sheep = placed_sheep(s, where);
   const bool explicit_ = s.sheep.placement.type == PlacementType::Explicit;
@@ -260,6 +284,7 @@ void check_initial_bodies(const Scenario& s, const Locations& where) {
     }
     placed.add(p);
   }
+  check_obstacle_starts(s, where, sheep);
 }
 
 }  // namespace

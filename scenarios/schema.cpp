@@ -20,6 +20,7 @@ Value to_value(const Vec3& x) { return x; }
 Value to_value(const std::vector<Vec3>& x) { return x; }
 Value to_value(const std::vector<ClusterSpec>& x) { return x; }
 Value to_value(const std::vector<double>& x) { return x; }
+Value to_value(const std::vector<ObstacleSpec>& x) { return x; }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 Value to_value(E x) {
   return EnumValue{static_cast<int>(x)};
@@ -35,6 +36,9 @@ void from_value(const Value& v, std::vector<ClusterSpec>* x) {
   *x = std::get<std::vector<ClusterSpec>>(v);
 }
 void from_value(const Value& v, std::vector<double>* x) { *x = std::get<std::vector<double>>(v); }
+void from_value(const Value& v, std::vector<ObstacleSpec>* x) {
+  *x = std::get<std::vector<ObstacleSpec>>(v);
+}
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 void from_value(const Value& v, E* x) {
   *x = static_cast<E>(std::get<EnumValue>(v).value);
@@ -130,6 +134,13 @@ Entry vec3(std::string path, std::string unit, std::string doc, Getter g, Setter
 Entry only_when(Entry e, std::string key, std::string value) {
   e.when_key = std::move(key);
   e.when_value = std::move(value);
+  return e;
+}
+
+// Written by to_yaml only for a scenario with obstacles (Entry::written).
+bool has_obstacles(const Scenario& s) { return !s.obstacles.empty(); }
+Entry with_obstacles_only(Entry e) {
+  e.written = has_obstacles;
   return e;
 }
 
@@ -234,6 +245,10 @@ std::vector<Entry> sheep_rows() {
            FIELD(sheep.model.w_esc)),
       real("sheep.model.w_v", kNonNegative, 0.05, "",
            "virtual resting neighbours in the alignment mean", FIELD(sheep.model.w_v)),
+      with_obstacles_only(real("sheep.model.w_obs", kNonNegative, 2.0, "m^3/s",
+                               "obstacle avoidance weight (extension beyond the paper; written "
+                               "only with obstacles)",
+                               FIELD(sheep.model.w_obs))),
       real("sheep.model.delta", kPositive, 0.5, "m", "smoothing of the inflated distance",
            FIELD(sheep.model.delta_m)),
       defaults_to(
@@ -591,6 +606,16 @@ std::vector<Entry> render_rows() {
   };
 }
 
+// Static obstacles (issue 14, docs/world.md): a list of shapes, none by
+// default; the key is written only when there are some.
+std::vector<Entry> obstacle_rows() {
+  Entry e = row("obstacles", Kind::ObstacleList, "m",
+                "static obstacles: boxes, vertical cylinders and spheres (docs/world.md)",
+                FIELD(obstacles));
+  e.default_value = std::vector<ObstacleSpec>{};
+  return {with_obstacles_only(e)};
+}
+
 std::vector<Entry> output_rows() {
   return {
       integer("output.record_every", 1, INT_MAX, 1, "write every k-th step to trajectory.csv",
@@ -604,7 +629,7 @@ std::vector<Entry> build_table() {
   std::vector<Entry> all;
   for (auto part : {run_rows(), sheep_rows(), strombom_sheep_rows(), placement_rows(),
                     navigator_rows(), strombom_rows(), baseline_rows(), dwa_rows(), render_rows(),
-                    output_rows()})
+                    output_rows(), obstacle_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
 }
@@ -760,6 +785,11 @@ std::string allowed(const Entry& e) {
       return with_unit("a non-empty list of {center: [x, y, z], spread: " +
                            bound_text(kSpread, false) + "}",
                        e.unit);
+    case Kind::ObstacleList:
+      return with_unit("a list of {type: box, center: [x, y, z], half_extents: [hx, hy, hz], "
+                       "yaw}, {type: cylinder, base: [x, y, z], radius, height} or {type: "
+                       "sphere, center: [x, y, z], radius}, each with an optional unique name",
+                       e.unit);
     case Kind::DoubleList: {
       const std::string bound = bound_text(e.range, false);
       return with_unit(std::string(e.non_empty ? "a non-empty list" : "a list") +
@@ -791,6 +821,26 @@ std::string format_vec3(const Vec3& v) {
 
 std::string format_cluster(const ClusterSpec& c) {
   return "{center: " + format_vec3(c.center_m) + ", spread: " + format_number(c.spread_m) + "}";
+}
+
+std::string format_obstacle(const ObstacleSpec& o) {
+  std::string out = "{";
+  if (!o.name.empty()) out += "name: " + o.name + ", ";
+  switch (o.kind) {
+    case ObstacleKind::Box:
+      out += "type: box, center: " + format_vec3(o.center_m) +
+             ", half_extents: " + format_vec3(o.half_extents_m) + ", yaw: " + format_number(o.yaw_deg);
+      break;
+    case ObstacleKind::Cylinder:
+      out += "type: cylinder, base: " + format_vec3(o.center_m) + ", radius: " +
+             format_number(o.radius_m) + ", height: " + format_number(o.height_m);
+      break;
+    case ObstacleKind::Sphere:
+      out += "type: sphere, center: " + format_vec3(o.center_m) + ", radius: " +
+             format_number(o.radius_m);
+      break;
+  }
+  return out + "}";
 }
 
 std::string format_number_list(const std::vector<double>& v) {
@@ -827,6 +877,12 @@ std::string format_value(const Entry& e, const Value& v) {
     }
     case Kind::DoubleList:
       return format_number_list(std::get<std::vector<double>>(v));
+    case Kind::ObstacleList: {
+      std::string out;
+      for (const ObstacleSpec& o : std::get<std::vector<ObstacleSpec>>(v))
+        out += (out.empty() ? "" : ", ") + format_obstacle(o);
+      return "[" + out + "]";
+    }
   }
   return "";
 }

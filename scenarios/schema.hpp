@@ -15,7 +15,7 @@
 
 namespace skyherd::schema {
 
-enum class Kind { Uint, Int, Double, Bool, Enum, Vec3, Vec3List, ClusterList, DoubleList };
+enum class Kind { Uint, Int, Double, Bool, Enum, Vec3, Vec3List, ClusterList, DoubleList, ObstacleList };
 
 // An enum field's value as its integer (static_cast of the C++ enum).
 struct EnumValue {
@@ -23,9 +23,10 @@ struct EnumValue {
 };
 
 // One key's value, by Kind in order: Uint, Int, Double, Bool, Enum, Vec3,
-// Vec3List, ClusterList, DoubleList.
+// Vec3List, ClusterList, DoubleList, ObstacleList.
 using Value = std::variant<std::uint64_t, std::int64_t, double, bool, EnumValue, Vec3,
-                           std::vector<Vec3>, std::vector<ClusterSpec>, std::vector<double>>;
+                           std::vector<Vec3>, std::vector<ClusterSpec>, std::vector<double>,
+                           std::vector<ObstacleSpec>>;
 
 // One allowed name of an enum key and the enum's value.
 struct Choice {
@@ -58,6 +59,10 @@ struct Entry {
   std::string doc;                     // one line
   Getter get = nullptr;
   Setter set = nullptr;
+  // to_yaml writes the key only when this holds (null: always). Keys of a
+  // feature that is off by default (obstacles) are left out of the resolved
+  // file of a scenario without it, so that file keeps its bytes.
+  bool (*written)(const Scenario&) = nullptr;
 
   bool required() const { return !default_value && default_from.empty(); }
   bool conditional() const { return !when_key.empty(); }
@@ -118,6 +123,9 @@ std::string format_number(double x);
 // "[x, y, z]" and "{center: [x, y, z], spread: s}".
 std::string format_vec3(const Vec3& v);
 std::string format_cluster(const ClusterSpec& c);
+// "{name: tree01, type: cylinder, base: [x, y, z], radius: r, height: h}"
+// (name only when given; the keys of its type only).
+std::string format_obstacle(const ObstacleSpec& o);
 // "[x, y, ...]" (each number as format_number; "[]" when empty).
 std::string format_number_list(const std::vector<double>& v);
 // A scalar or flow-style YAML rendering of a value ("[1, 2, 3]", "true", ...).

@@ -3,6 +3,8 @@
 // each map's pairs, scalars by the YAML 1.2 core schema (plain scalars only
 // for numbers and bools; 14.0 is not an integer; only true/false are bools).
 #include <algorithm>
+#include <cctype>
+#include <map>
 
 #include "core/errors.hpp"
 #include "scenarios/checks.hpp"
@@ -84,6 +86,113 @@ ClusterSpec read_cluster(const YAML::Node& n, const std::string& path, const Loc
   return c;
 }
 
+// ---- obstacles (issue 14, docs/world.md) ------------------------------------------
+
+// A name events.csv and the resolved file can hold as they are.
+bool valid_obstacle_name(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  if (!std::isalpha(static_cast<unsigned char>(name[0])) && name[0] != '_') return false;
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+      return false;
+  return true;
+}
+
+// The keys of each obstacle type, required ones first; yaw is optional.
+struct ObstacleKeys {
+  const char* type;
+  ObstacleKind kind;
+  std::vector<std::string> keys;
+};
+const std::vector<ObstacleKeys>& obstacle_types() {
+  static const std::vector<ObstacleKeys> types = {
+      {"box", ObstacleKind::Box, {"center", "half_extents", "yaw"}},
+      {"cylinder", ObstacleKind::Cylinder, {"base", "radius", "height"}},
+      {"sphere", ObstacleKind::Sphere, {"center", "radius"}}};
+  return types;
+}
+
+// One entry of `obstacles:`; errors name "obstacles[k].key" and point at it.
+ObstacleSpec read_obstacle(const YAML::Node& n, const std::string& path, const Loc& at,
+                           const Source& src, Locations* where) {
+  const std::vector<std::string> names = {"name",   "type",   "center", "base",
+                                          "half_extents", "yaw", "radius", "height"};
+  struct Given {
+    YAML::Node value;
+    Loc at;
+  };
+  std::map<std::string, Given> given;
+  for_each_key(n, path, at, src, names,
+               [&](const std::string& name, const std::string& full, const YAML::Node& v,
+                   const Loc& v_at) {
+                 given[name] = Given{v, v_at};
+                 (*where)[full] = v_at;
+               });
+  const std::string type_allowed = "one of: box, cylinder, sphere";
+  if (!given.count("type")) fail(at, path + ".type", "missing required key", type_allowed);
+  const Given& type = given.at("type");
+  const ObstacleKeys* kind = nullptr;
+  for (const ObstacleKeys& t : obstacle_types())
+    if (type.value.IsScalar() && type.value.Scalar() == t.type) kind = &t;
+  if (!kind) fail(type.at, path + ".type", yaml::describe(type.value) + " is not allowed", type_allowed);
+  const std::string keys_text = "keys of a " + std::string(kind->type) + ": name, type, " +
+                                yaml::listing(kind->keys);
+  for (const auto& [name, g] : given)
+    if (name != "name" && name != "type" &&
+        std::find(kind->keys.begin(), kind->keys.end(), name) == kind->keys.end())
+      fail(g.at, path + "." + name, "not a key of a " + std::string(kind->type), keys_text);
+  for (const std::string& k : kind->keys)
+    if (k != "yaw" && !given.count(k))
+      fail(at, path + "." + k, "missing required key", keys_text);
+
+  const schema::Range size{0, true, schema::kMaxLength_m, false};  // (0, 1e6] m
+  const std::string size_allowed = "a finite number > 0 and <= 1000000, in m";
+  auto length = [&](const std::string& k) {
+    const Given& g = given.at(k);
+    const double x = yaml::read_number(g.value, path + "." + k, g.at, size_allowed);
+    if (!schema::in_range(size, x)) yaml::out_of_range(g.value, path + "." + k, g.at, size_allowed);
+    return x;
+  };
+  ObstacleSpec o;
+  o.kind = kind->kind;
+  if (given.count("name")) {
+    const Given& g = given.at("name");
+    const std::string name_allowed =
+        "a unique name of letters, digits, '_', '-' and '.', starting with a letter or '_', "
+        "at most 64 characters";
+    if (!g.value.IsScalar() || !valid_obstacle_name(g.value.Scalar()))
+      fail(g.at, path + ".name", yaml::describe(g.value) + " is not allowed", name_allowed);
+    o.name = g.value.Scalar();
+  }
+  const std::string centre_key = o.kind == ObstacleKind::Cylinder ? "base" : "center";
+  o.center_m = read_vec3(given.at(centre_key).value, path + "." + centre_key,
+                         given.at(centre_key).at, src, schema::allowed_point("m"));
+  if (o.kind == ObstacleKind::Box) {
+    const Given& g = given.at("half_extents");
+    const std::string allowed = "3 finite numbers [hx, hy, hz], each > 0 and <= 1000000, in m";
+    if (!g.value.IsSequence() || g.value.size() != 3)
+      yaml::expected(g.at, path + ".half_extents", "3 numbers [hx, hy, hz]", g.value, allowed);
+    int a = 0;
+    for (const yaml::Item& item : yaml::items_of(g.value, path + ".half_extents", g.at, src, allowed)) {
+      o.half_extents_m[a] = yaml::read_number(item.value, item.path, item.at, allowed);
+      if (!schema::in_range(size, o.half_extents_m[a]))
+        yaml::out_of_range(item.value, item.path, item.at, allowed);
+      ++a;
+    }
+    if (given.count("yaw")) {
+      const Given& y = given.at("yaw");
+      const std::string allowed_yaw = "a finite number from -360 to 360, in deg";
+      o.yaw_deg = yaml::read_number(y.value, path + ".yaw", y.at, allowed_yaw);
+      if (!schema::in_range(schema::Range{-360, false, 360, false}, o.yaw_deg))
+        yaml::out_of_range(y.value, path + ".yaw", y.at, allowed_yaw);
+    }
+  } else {
+    o.radius_m = length("radius");
+    if (o.kind == ObstacleKind::Cylinder) o.height_m = length("height");
+  }
+  return o;
+}
+
 // ---- the reader ----------------------------------------------------------------
 
 class Reader {
@@ -138,6 +247,8 @@ class Reader {
         return cluster_list(e, n, at, src);
       case Kind::DoubleList:
         return number_list(e, n, at, src);
+      case Kind::ObstacleList:
+        return obstacle_list(e, n, at, src);
     }
     return {};
   }
@@ -182,6 +293,24 @@ class Reader {
     std::vector<ClusterSpec> out;
     for (const yaml::Item& item : yaml::items_of(n, e.path, at, src, schema::allowed(e)))
       out.push_back(read_cluster(item.value, item.path, item.at, src));
+    return out;
+  }
+
+  // Names unique; an unnamed obstacle is "obstacle<k>" in the outputs.
+  std::vector<ObstacleSpec> obstacle_list(const Entry& e, const YAML::Node& n, const Loc& at,
+                                          const Source& src) {
+    if (!n.IsSequence()) yaml::expected(at, e.path, "a list", n, schema::allowed(e));
+    std::vector<ObstacleSpec> out;
+    for (const yaml::Item& item : yaml::items_of(n, e.path, at, src, schema::allowed(e))) {
+      (*where_)[item.path] = item.at;
+      out.push_back(read_obstacle(item.value, item.path, item.at, src, where_));
+      for (size_t k = 0; k + 1 < out.size(); ++k)
+        if (!out.back().name.empty() && out[k].name == out.back().name)
+          fail(locate(*where_, item.path + ".name"), item.path + ".name",
+               "'" + out.back().name + "' is already the name of " + e.path + "[" +
+                   std::to_string(k) + "]",
+               "a unique name");
+    }
     return out;
   }
 

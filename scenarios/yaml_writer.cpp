@@ -48,6 +48,9 @@ std::string block_items(const Entry& e, const schema::Value& v, size_t depth) {
   if (e.kind == Kind::Vec3List) {
     for (const Vec3& p : std::get<std::vector<Vec3>>(v))
       out += indent(depth) + "- " + schema::format_vec3(p) + "\n";
+  } else if (e.kind == Kind::ObstacleList) {
+    for (const ObstacleSpec& o : std::get<std::vector<ObstacleSpec>>(v))
+      out += indent(depth) + "- " + schema::format_obstacle(o) + "\n";
   } else {
     for (const ClusterSpec& c : std::get<std::vector<ClusterSpec>>(v))
       out += indent(depth) + "- " + schema::format_cluster(c) + "\n";
@@ -58,7 +61,8 @@ std::string block_items(const Entry& e, const schema::Value& v, size_t depth) {
 void write_entry(const Entry& e, const Scenario& s, size_t depth, std::string* out) {
   const schema::Value v = e.get(s);
   const std::string key = indent(depth) + split(e.path).back() + ":";
-  const bool list = e.kind == Kind::Vec3List || e.kind == Kind::ClusterList;
+  const bool list =
+      e.kind == Kind::Vec3List || e.kind == Kind::ClusterList || e.kind == Kind::ObstacleList;
   const std::string items = list ? block_items(e, v, depth + 1) : "";
   if (list && !items.empty()) {
     *out += key + comment(e) + "\n" + items;
@@ -74,7 +78,7 @@ std::string to_yaml(const Scenario& s) {
       "# skyherd scenario, resolved: every key in use with its value (defaults filled in).\n";
   std::vector<std::string> open;
   for (const Entry& e : schema::entries()) {
-    if (!schema::is_active(e, s)) continue;
+    if (!schema::is_active(e, s) || (e.written && !e.written(s))) continue;
     const std::vector<std::string> parts = split(e.path);
     open_sections(parts, &open, &out);
     write_entry(e, s, parts.size() - 1, &out);

@@ -7,6 +7,7 @@
 #include "agents/observation.hpp"
 #include "core/errors.hpp"
 #include "scenarios/placement.hpp"
+#include "world/scenario_obstacles.hpp"
 
 namespace skyherd {
 
@@ -35,8 +36,10 @@ void Simulation::reset(std::optional<std::uint64_t> seed) {
   run_.delivery.step_of.assign(s_.sheep.count, -1);
   run_.delivery.parked_p_m.assign(s_.sheep.count, Vec3::Zero());
   world_.reset();  // one Bullet world at a time
-  world_ = std::make_unique<PhysicsWorld>(
-      EngineConfig{s_.dt_s, s_.r_indiv_m, s_.sheep.count, s_.contact_response}, run_.world);
+  // The obstacles for exact distances only (Bullet finds the pairs): no index.
+  const EngineConfig engine{s_.dt_s, s_.r_indiv_m, s_.sheep.count, s_.contact_response,
+                            scenario_obstacle_set(s_, 0)};
+  world_ = std::make_unique<PhysicsWorld>(engine, run_.world);
   sheep_ = make_world_sheep_behaviour(s_);
   navigator_ = make_navigator(s_);
   a_.assign(run_.world.p_m.size(), Vec3::Zero());

@@ -5,7 +5,8 @@
 pkg_check_modules(WORLD_BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_library(skyherd_world STATIC
-  obstacles.cpp bullet_obstacles.cpp obstacle_probe.cpp wind.cpp sensing.cpp)
+  obstacles.cpp bullet_obstacles.cpp obstacle_probe.cpp wind.cpp sensing.cpp
+  scenario_obstacles.cpp)
 target_link_libraries(skyherd_world PUBLIC skyherd_core PRIVATE PkgConfig::WORLD_BULLET)
 # As agents/: sqrt without errno (never of a negative here) and no FP traps
 # (none are enabled), so sqrt is inlined and sin/cos fused; neither changes a

@@ -16,25 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "core/obstacle_spec.hpp"
 #include "core/vec.hpp"
 
 namespace skyherd {
 
-enum class ObstacleKind { Box, Cylinder, Sphere };
-
 const char* obstacle_kind_name(ObstacleKind k);  // "box", "cylinder", "sphere"
 
-// One obstacle as the scenario writes it (`obstacles:` list entries). Lengths
-// in m, angles in deg. Only the fields of its kind are read.
-struct ObstacleSpec {
-  std::string name;                    // for events.csv; empty: "obstacle<k>"
-  ObstacleKind kind = ObstacleKind::Box;
-  Vec3 center_m = Vec3::Zero();        // box, sphere: centre; cylinder: centre of its base disc
-  Vec3 half_extents_m = Vec3::Zero();  // box: half sizes along its own x, y, z (> 0)
-  double yaw_deg = 0;                  // box: turn about the vertical, from +x towards +y
-  double radius_m = 0;                 // cylinder, sphere (> 0)
-  double height_m = 0;                 // cylinder: from its base upwards (> 0)
-};
+// ObstacleSpec (core/obstacle_spec.hpp): one obstacle as the scenario writes it.
 
 // "" when the spec is valid, else what is wrong with which field and the
 // valid range ("radius: must be finite and > 0, got -1"), for the loader to

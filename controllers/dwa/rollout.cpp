@@ -32,6 +32,16 @@ void record_step(int j, const Vec3& nav_p, const std::vector<Vec3>& p, Rollout* 
   out->min_altitude_m[j] = low;
 }
 
+// The closest any agent comes to an obstacle at step j (capped at watch_m).
+// Each is one grid lookup (the set is indexed for watch_m) and usually an
+// empty list away from the obstacles.
+void record_obstacles(int j, const ObstacleSet& set, double watch_m, Rollout* out) {
+  const int n = out->n_sheep;
+  double low = set.clearance(out->nav_p_m[j], watch_m);
+  for (int i = 0; i < n; ++i) low = std::min(low, set.clearance(out->sheep_p_m[j * n + i], watch_m));
+  out->min_obstacle_m[j] = low;
+}
+
 }  // namespace
 
 void navigator_path(const PredictionStart& start, const Candidate& c, const RolloutConfig& cfg,
@@ -280,6 +290,8 @@ void InternalModel::run(const PredictionStart& start, const NavigatorPath& nav, 
   out->sheep_p_m.resize(static_cast<size_t>(H + 1) * n);
   out->nav_sheep_min_m.resize(H + 1);
   out->min_altitude_m.resize(H + 1);
+  const ObstacleSet* obstacles = cfg_.obstacles.get();
+  out->min_obstacle_m.assign(obstacles ? H + 1 : 0, cfg_.obstacle_watch_m);
   out->min_sheep_pair_m = std::numeric_limits<double>::infinity();
   out->feasible = true;
   out->infeasible_reason.clear();
@@ -307,9 +319,11 @@ void InternalModel::run(const PredictionStart& start, const NavigatorPath& nav, 
   for (int j = 0;; ++j) {
     Vec3 nav_p = nav.p_m[j];
     record_step(j, nav_p, p_, out);
+    if (obstacles && j > 0) record_obstacles(j, *obstacles, cfg_.obstacle_watch_m, out);
     if (stop_if_infeasible && j > 0) {
       if (out->nav_sheep_min_m[j] < contact) return stop("collision");
       if (out->min_altitude_m[j] < cfg_.altitude_floor_m) return stop("altitude");
+      if (obstacles && out->min_obstacle_m[j] < contact) return stop("obstacle");
     }
     // The same model the world steps with; it also gives the closest sheep
     // pair. Step j: a model with its own clock restarts its state at j = 0.
@@ -326,6 +340,7 @@ void InternalModel::run(const PredictionStart& start, const NavigatorPath& nav, 
   for (int j = 1; j <= H; ++j) {
     if (out->nav_sheep_min_m[j] < contact) return stop("collision");
     if (out->min_altitude_m[j] < cfg_.altitude_floor_m) return stop("altitude");
+    if (obstacles && out->min_obstacle_m[j] < contact) return stop("obstacle");
   }
   if (out->min_sheep_pair_m < contact) stop("collision");
 }

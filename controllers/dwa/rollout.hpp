@@ -16,6 +16,7 @@
 #include "core/limits.hpp"
 #include "core/spatial_grid.hpp"
 #include "core/vec.hpp"
+#include "world/obstacles.hpp"
 
 namespace skyherd {
 
@@ -37,6 +38,12 @@ struct RolloutConfig {
   double nav_tau_s = 0;         // the brake candidate's tracking time constant (>= dt_pred)
   double r_indiv_m = 0;
   double altitude_floor_m = 0;  // hard floor: below it the candidate is infeasible
+  // Static obstacles the internal model knows (null: none). A candidate that
+  // brings the navigator or a predicted sheep closer than 2 r_indiv to an
+  // obstacle's surface is infeasible; clearances are measured up to
+  // obstacle_watch_m (the clearance critic's 2 r_safe), farther is "clear".
+  std::shared_ptr<const ObstacleSet> obstacles;
+  double obstacle_watch_m = 0;
 };
 
 // A predicted rollout, steps 0..H (0 is the start).
@@ -50,9 +57,13 @@ struct Rollout {
   std::vector<Vec3> sheep_v_end_mps;   // n, at step H
   std::vector<double> nav_sheep_min_m; // H+1: navigator to its nearest sheep
   std::vector<double> min_altitude_m;  // H+1: lowest of the navigator and the sheep
+  // H+1 with obstacles (empty without): the smallest distance from the
+  // navigator's or a sheep's centre to an obstacle's surface, at most
+  // RolloutConfig::obstacle_watch_m.
+  std::vector<double> min_obstacle_m;
   double min_sheep_pair_m = 0;         // over steps 0..H, pairs that see each other
   bool feasible = true;
-  std::string infeasible_reason;       // "collision" or "altitude"
+  std::string infeasible_reason;       // "collision", "altitude" or "obstacle"
 
   const Vec3& sheep(int step, int i) const { return sheep_p_m[step * n_sheep + i]; }
 };

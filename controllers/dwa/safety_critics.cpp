@@ -5,10 +5,15 @@
 
 namespace skyherd {
 
+// With obstacles, the closest any agent comes to an obstacle's surface counts
+// like the navigator's closest sheep (docs/navigator.md, "clearance").
 double ClearanceCritic::score(const PlanContext& ctx, const Rollout& r) const {
   double worst = 0;
-  for (int j = 1; j <= r.n_steps; ++j)
-    worst = std::max(worst, violation_cost(std::max(0.0, 2.0 * ctx.r_safe_m - r.nav_sheep_min_m[j])));
+  const bool obstacles = !r.min_obstacle_m.empty();
+  for (int j = 1; j <= r.n_steps; ++j) {
+    const double d = obstacles ? std::min(r.nav_sheep_min_m[j], r.min_obstacle_m[j]) : r.nav_sheep_min_m[j];
+    worst = std::max(worst, violation_cost(std::max(0.0, 2.0 * ctx.r_safe_m - d)));
+  }
   return worst;
 }
 
