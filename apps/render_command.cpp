@@ -105,6 +105,7 @@ SceneInfo scene_info_of(const Scenario& s) {
   i.sheep_sensing_radius_m = s.sheep.sensing_radius_m;
   i.navigator_sensing_radius_m = s.navigator.sensing_radius_m;
   i.navigator_type = scenario_value_text(s, "navigator.type");
+  i.obstacles = s.obstacles;
   return i;
 }
 

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/obstacle_spec.hpp"
 #include "core/vec.hpp"
 #include "render/render_settings.hpp"
 
@@ -37,6 +38,7 @@ struct SceneInfo {
   double sheep_sensing_radius_m = 0;
   double navigator_sensing_radius_m = 0;
   std::string navigator_type;  // idle, strombom, dwa (overlay)
+  std::vector<ObstacleSpec> obstacles;  // drawn as wireframes (issue 14)
 };
 
 // Cluster label of a sheep the navigator did not label at its last replan
