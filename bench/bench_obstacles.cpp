@@ -1,0 +1,119 @@
+// The cost of obstacles (issue 14, docs/performance.md "Obstacles"):
+// - BM_StepObstacles/{0,100}: one full step at N = 100 (bench_step.cpp's
+//   lattice: 3 m spacing, the strombom navigator pushing) without obstacles
+//   and with 100 poles (cylinders, radius 0.3 m, 40 m tall) on a 6 m grid
+//   through and around the flock, 1.5 m off the lattice lines;
+// - BM_DwaReplanObstacles/{0,30}: one replan of the paper's navigator at
+//   N = 14 (bench_replan.cpp's layout: 4 clusters on a 25 m square at 30 m)
+//   without obstacles and with 30 trees (radius 0.5 m, 50 m tall) on a 5 m
+//   grid, those at least 6 m from every cluster centre.
+// Compare the two variants of each as ratios within one run.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "controllers/dwa_navigator.hpp"
+#include "scenarios/scenario_io.hpp"
+#include "sim/simulation.hpp"
+
+namespace skyherd {
+namespace {
+
+const std::string kPaper = std::string(SKYHERD_SOURCE_DIR) + "/scenarios/paper_dispersed.yaml";
+
+ObstacleSpec pole(double x, double y, double radius_m, double height_m) {
+  ObstacleSpec o;
+  o.kind = ObstacleKind::Cylinder;
+  o.center_m = Vec3(x, y, 0);
+  o.radius_m = radius_m;
+  o.height_m = height_m;
+  return o;
+}
+
+Scenario lattice_with_poles(int n, int n_poles) {
+  Scenario s = load_scenario(kPaper, {"navigator.type=strombom"});
+  s.sheep.count = n;
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
+  s.sheep.placement.type = PlacementType::Explicit;
+  s.sheep.placement.positions_m.clear();
+  for (int i = 0; i < n; ++i) {
+    const int x = i % side, y = (i / side) % side, z = i / (side * side);
+    s.sheep.placement.positions_m.emplace_back(x * 3.0, y * 3.0, 10 + z * 3.0);
+  }
+  const double mid = 0.5 * (side - 1) * 3.0;
+  s.navigator.start_m = Vec3(mid, -8.0, 10 + mid);
+  for (int k = 0; k < n_poles; ++k)
+    s.obstacles.push_back(pole(-25.5 + 6 * (k % 10), -25.5 + 6 * (k / 10), 0.3, 40));
+  return s;
+}
+
+void BM_StepObstacles(benchmark::State& bs) {
+  const Scenario s = lattice_with_poles(100, static_cast<int>(bs.range(0)));
+  Simulation sim(s);
+  for (auto _ : bs) {
+    if (sim.at_end()) {
+      bs.PauseTiming();
+      sim.reset();
+      bs.ResumeTiming();
+    }
+    sim.step();
+  }
+  bs.SetItemsProcessed(bs.iterations());
+}
+BENCHMARK(BM_StepObstacles)->ArgName("obstacles")->Arg(0)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+// The points of the unit cubic lattice around the origin, nearest first
+// (bench_replan.cpp's blob, at most 27).
+std::vector<Vec3> blob() {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) pts.emplace_back(i - 1.0, j - 1.0, k - 1.0);
+  std::stable_sort(pts.begin(), pts.end(),
+                   [](const Vec3& a, const Vec3& b) { return a.squaredNorm() < b.squaredNorm(); });
+  return pts;
+}
+
+void BM_DwaReplanObstacles(benchmark::State& state) {
+  const int n_trees = static_cast<int>(state.range(0));
+  Scenario s = load_scenario(kPaper, {"navigator.type=dwa"});
+  const Vec3 centres[4] = {Vec3(12.5, 12.5, 30), Vec3(-12.5, 12.5, 30), Vec3(12.5, -12.5, 30),
+                           Vec3(-12.5, -12.5, 30)};
+  for (int gx = -6; gx <= 6 && static_cast<int>(s.obstacles.size()) < n_trees; ++gx)
+    for (int gy = -6; gy <= 6 && static_cast<int>(s.obstacles.size()) < n_trees; ++gy) {
+      const Vec3 p(5.0 * gx, 5.0 * gy, 30);
+      bool clear = true;
+      for (const Vec3& c : centres) clear = clear && (p - c).norm() >= 6.0;
+      if (clear) s.obstacles.push_back(pole(p.x(), p.y(), 0.5, 50));
+    }
+  // 14 sheep: 4, 4, 3, 3 nearest lattice points of each centre (3 m spacing).
+  NavigatorObservation obs;
+  const std::vector<Vec3> unit = blob();
+  for (int c = 0; c < 4; ++c)
+    for (int m = 0; m < (c < 2 ? 4 : 3); ++m) obs.sheep_p_m.push_back(centres[c] + 3.0 * unit[m]);
+  const int n = static_cast<int>(obs.sheep_p_m.size());
+  for (int i = 0; i < n; ++i) obs.sheep_ids.push_back(i);
+  obs.sheep_v_mps.assign(n, Vec3::Zero());
+  obs.goal_m = s.goal_m;
+  obs.goal_radius_m = s.goal_radius_m;
+  // 8 m behind cluster 0, away from the goal.
+  const Vec3 u = (s.goal_m - centres[0]).normalized();
+  obs.p_m = centres[0] - 10.0 * u;
+  obs.v_mps = Vec3::Zero();
+  DwaNavigator nav(s);
+  const std::int64_t period = std::max<std::int64_t>(1, std::lround(s.navigator.dwa.period_s / s.dt_s));
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    obs.step = k * period;
+    obs.t_s = static_cast<double>(obs.step) * s.dt_s;
+    benchmark::DoNotOptimize(nav.act(obs));
+    ++k;
+  }
+  state.counters["obstacles"] = static_cast<double>(s.obstacles.size());
+}
+BENCHMARK(BM_DwaReplanObstacles)->ArgName("trees")->Arg(0)->Arg(30)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace skyherd
