@@ -327,6 +327,37 @@ json drone_show_json(const AuditReport& r) {
 
 }  // namespace
 
+json obstacles_json(const ObstacleAuditResult& o) {
+  json j;
+  j["obstacles"] = o.obstacles;
+  j["watch_m"] = o.watch_m;
+  j["contact_samples"] = o.contact_samples;
+  j["contact_events"] = o.contact_events;
+  j["contacts_between_samples"] = o.contacts_between;
+  j["min_clearance_m"] = o.min_clearance_m;
+  if (o.min_agent >= 0)
+    j["min_clearance_at"] = {{"agent", o.min_agent},
+                             {"obstacle", o.min_name},
+                             {"t_s", o.min_t_s},
+                             {"between_samples", o.min_between_samples}};
+  else
+    j["min_clearance_at"] = nullptr;
+  json ev = json::array();
+  for (const ObstacleEvent& e : o.events)
+    ev.push_back({{"kind", obstacle_event_kind_name(e.kind)},
+                  {"agent", e.agent},
+                  {"obstacle", e.name},
+                  {"start_s", e.t_start_s},
+                  {"end_s", e.t_end_s},
+                  {"samples", e.samples},
+                  {"min_distance_m", e.min_distance_m},
+                  {"t_min_s", e.t_min_s},
+                  {"open_at_end", e.open_at_end}});
+  j["events"] = ev;
+  j["events_truncated"] = o.events_truncated;
+  return j;
+}
+
 std::string audit_json(const AuditReport& r) {
   const AuditConfig& c = r.config;
   json j;
@@ -404,6 +435,8 @@ std::string audit_json(const AuditReport& r) {
   for (const ProfileResult& p : r.profiles) prof[p.profile.name] = profile_json(p);
   j["profiles"] = prof;
   j["drone_show_caps"] = drone_show_json(r);
+  // 8. Only when the scenario has obstacles (audit.json keeps its bytes without).
+  if (r.obstacles) j["obstacles"] = obstacles_json(*r.obstacles);
   return j.dump(2) + "\n";
 }
 
@@ -598,6 +631,21 @@ std::string audit_markdown(const AuditReport& r) {
                                ", z = " + g(r.altitude.worst.value) + " m < floor " + g(r.altitude.worst.limit) + " m"
                          : std::string("-"))
     << " |\n\n";
+  if (r.obstacles) {
+    const ObstacleAuditResult& ob = *r.obstacles;
+    o << "## Obstacles\n\n" << ob.obstacles << " obstacles; an agent touches one when its centre is closer "
+      << "than r_indiv = " << g(c.r_indiv_m) << " m to the surface; between samples, on the straight segment.\n\n";
+    o << "| check | count | events |\n|---|---:|---:|\n";
+    o << "| 8. obstacle contacts at samples | " << ob.contact_samples << " | " << ob.contact_events << " |\n";
+    o << "| 8. obstacle contacts between samples | " << ob.contacts_between << " | " << ob.contacts_between
+      << " |\n\n";
+    o << "Smallest clearance (centre to surface): "
+      << (ob.min_agent >= 0 ? g(ob.min_clearance_m) + " m, agent " + std::to_string(ob.min_agent) + " to " +
+                                  ob.min_name + " at t = " + g(ob.min_t_s) + " s" +
+                                  (ob.min_between_samples ? " (between samples)" : "")
+                            : "more than " + g(ob.watch_m) + " m")
+      << ".\n\n";
+  }
   o << "Counts: pair-samples (1, 2), pair-intervals (3), agent-values (4, 5).\n\n";
   if (r.first_contact) {
     const AuditEvent& e = *r.first_contact;
