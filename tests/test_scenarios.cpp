@@ -336,6 +336,7 @@ TEST(ScenarioLoad, PaperFileWritesEveryKey) {
   for (const std::string& path : scenario_key_paths()) {
     if (starts_with(path, "sheep.placement.random") || path == "sheep.placement.positions")
       continue;
+    if (path == "obstacles" || path == "sheep.model.w_obs") continue;  // written only with obstacles
     const std::string leaf = path.substr(path.rfind('.') + 1);
     EXPECT_TRUE(contains(text, leaf + ":")) << path;
   }
