@@ -73,6 +73,9 @@ TEST(ObstacleScenario, RoundTripsEveryShape) {
   EXPECT_EQ(to_yaml(b), yaml);
   ASSERT_EQ(b.obstacles.size(), 3u);
   EXPECT_EQ(b.obstacles[0].half_extents_m, Vec3(1, 5, 20));
+  EXPECT_EQ(b.obstacles[0].yaw_deg, 30);
+  EXPECT_EQ(b.obstacles[0].name, "wall");
+  EXPECT_EQ(b.obstacles[1].height_m, 40);
   EXPECT_EQ(b.obstacles[2].radius_m, 2.5);
 }
 
