@@ -10,7 +10,7 @@
 include(CMakePackageConfigHelpers)
 
 set(SKYHERD_EXPORTED_LIBS
-  skyherd_core skyherd_agents skyherd_engine skyherd_external_navigators skyherd_controllers
+  skyherd_core skyherd_world skyherd_agents skyherd_engine skyherd_external_navigators skyherd_controllers
   skyherd_scenarios skyherd_sim skyherd_audit skyherd_recorders)
 foreach(lib ${SKYHERD_EXPORTED_LIBS})
   string(REPLACE "skyherd_" "" short ${lib})
@@ -24,7 +24,7 @@ install(TARGETS skyherd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ${SKYHERD_EXPORTED_LIBS} skyherd_plugin_api skyherd_all EXPORT skyherdTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skyherd)
-install(DIRECTORY core agents engine controllers sim scenarios recorders audit
+install(DIRECTORY core world agents engine controllers sim scenarios recorders audit
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skyherd FILES_MATCHING PATTERN "*.hpp")
 install(FILES include/skyherd/navigator_plugin.h include/skyherd/navigator_plugin.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/skyherd)

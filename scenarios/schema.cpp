@@ -24,6 +24,7 @@ Value to_value(const std::vector<ClusterSpec>& x) { return x; }
 Value to_value(const std::vector<double>& x) { return x; }
 Value to_value(const std::string& x) { return x; }
 Value to_value(const ControllerParams& x) { return x; }
+Value to_value(const std::vector<ObstacleSpec>& x) { return x; }
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 Value to_value(E x) {
   return EnumValue{static_cast<int>(x)};
@@ -41,6 +42,9 @@ void from_value(const Value& v, std::vector<ClusterSpec>* x) {
 void from_value(const Value& v, std::vector<double>* x) { *x = std::get<std::vector<double>>(v); }
 void from_value(const Value& v, std::string* x) { *x = std::get<std::string>(v); }
 void from_value(const Value& v, ControllerParams* x) { *x = std::get<ControllerParams>(v); }
+void from_value(const Value& v, std::vector<ObstacleSpec>* x) {
+  *x = std::get<std::vector<ObstacleSpec>>(v);
+}
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 void from_value(const Value& v, E* x) {
   *x = static_cast<E>(std::get<EnumValue>(v).value);
@@ -161,6 +165,13 @@ Entry only_when(Entry e, std::string key, std::string value) {
   return e;
 }
 
+// Written by to_yaml only for a scenario with obstacles (Entry::written).
+bool has_obstacles(const Scenario& s) { return !s.obstacles.empty(); }
+Entry with_obstacles_only(Entry e) {
+  e.written = has_obstacles;
+  return e;
+}
+
 Entry defaults_to(Entry e, std::string key) {
   e.default_from = std::move(key);
   return e;
@@ -264,6 +275,10 @@ std::vector<Entry> sheep_rows() {
            FIELD(sheep.model.w_esc)),
       real("sheep.model.w_v", kNonNegative, 0.05, "",
            "virtual resting neighbours in the alignment mean", FIELD(sheep.model.w_v)),
+      with_obstacles_only(real("sheep.model.w_obs", kNonNegative, 2.0, "m^3/s",
+                               "obstacle avoidance weight (extension beyond the paper; written "
+                               "only with obstacles)",
+                               FIELD(sheep.model.w_obs))),
       real("sheep.model.delta", kPositive, 0.5, "m", "smoothing of the inflated distance",
            FIELD(sheep.model.delta_m)),
       defaults_to(
@@ -643,6 +658,16 @@ std::vector<Entry> render_rows() {
   };
 }
 
+// Static obstacles (issue 14, docs/world.md): a list of shapes, none by
+// default; the key is written only when there are some.
+std::vector<Entry> obstacle_rows() {
+  Entry e = row("obstacles", Kind::ObstacleList, "m",
+                "static obstacles: boxes, vertical cylinders and spheres (docs/world.md)",
+                FIELD(obstacles));
+  e.default_value = std::vector<ObstacleSpec>{};
+  return {with_obstacles_only(e)};
+}
+
 std::vector<Entry> output_rows() {
   return {
       integer("output.record_every", 1, INT_MAX, 1, "write every k-th step to trajectory.csv",
@@ -656,7 +681,7 @@ std::vector<Entry> build_table() {
   std::vector<Entry> all;
   for (auto part : {run_rows(), sheep_rows(), strombom_sheep_rows(), placement_rows(),
                     navigator_rows(), strombom_rows(), baseline_rows(), external_rows(), dwa_rows(), render_rows(),
-                    output_rows()})
+                    obstacle_rows(), output_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
 }
@@ -826,6 +851,11 @@ std::string allowed(const Entry& e) {
       return with_unit("a non-empty list of {center: [x, y, z], spread: " +
                            bound_text(kSpread, false) + "}",
                        e.unit);
+    case Kind::ObstacleList:
+      return with_unit("a list of {type: box, center: [x, y, z], half_extents: [hx, hy, hz], "
+                       "yaw}, {type: cylinder, base: [x, y, z], radius, height} or {type: "
+                       "sphere, center: [x, y, z], radius}, each with an optional unique name",
+                       e.unit);
     case Kind::DoubleList: {
       const std::string bound = bound_text(e.range, false);
       return with_unit(std::string(e.non_empty ? "a non-empty list" : "a list") +
@@ -862,6 +892,26 @@ std::string format_vec3(const Vec3& v) {
 
 std::string format_cluster(const ClusterSpec& c) {
   return "{center: " + format_vec3(c.center_m) + ", spread: " + format_number(c.spread_m) + "}";
+}
+
+std::string format_obstacle(const ObstacleSpec& o) {
+  std::string out = "{";
+  if (!o.name.empty()) out += "name: " + o.name + ", ";
+  switch (o.kind) {
+    case ObstacleKind::Box:
+      out += "type: box, center: " + format_vec3(o.center_m) +
+             ", half_extents: " + format_vec3(o.half_extents_m) + ", yaw: " + format_number(o.yaw_deg);
+      break;
+    case ObstacleKind::Cylinder:
+      out += "type: cylinder, base: " + format_vec3(o.center_m) + ", radius: " +
+             format_number(o.radius_m) + ", height: " + format_number(o.height_m);
+      break;
+    case ObstacleKind::Sphere:
+      out += "type: sphere, center: " + format_vec3(o.center_m) + ", radius: " +
+             format_number(o.radius_m);
+      break;
+  }
+  return out + "}";
 }
 
 std::string format_number_list(const std::vector<double>& v) {
@@ -902,6 +952,12 @@ std::string format_value(const Entry& e, const Value& v) {
       return quote_string(std::get<std::string>(v));
     case Kind::ParamMap:
       return format_params(std::get<ControllerParams>(v));
+    case Kind::ObstacleList: {
+      std::string out;
+      for (const ObstacleSpec& o : std::get<std::vector<ObstacleSpec>>(v))
+        out += (out.empty() ? "" : ", ") + format_obstacle(o);
+      return "[" + out + "]";
+    }
   }
   return "";
 }
