@@ -26,6 +26,10 @@ RolloutConfig rollout_config(const Scenario& s) {
   c.nav_tau_s = std::max(s.navigator.tau_s, c.dt_pred_s);
   c.r_indiv_m = s.r_indiv_m;
   c.altitude_floor_m = s.altitude_floor_m;
+  // Only the mean wind, and only when the scenario says the navigator knows
+  // it: the turbulence is never in the internal model (the mismatch is the point).
+  c.knows_wind = s.wind.navigator_knows_mean && s.wind.mean_mps != Vec3::Zero();
+  c.wind_mps = c.knows_wind ? s.wind.mean_mps : Vec3::Zero();
   return c;
 }
 

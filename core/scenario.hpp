@@ -11,6 +11,8 @@
 #include "core/limits.hpp"
 #include "core/render_settings.hpp"
 #include "core/vec.hpp"
+#include "world/sensing.hpp"
+#include "world/wind.hpp"
 
 namespace skyherd {
 
@@ -177,6 +179,10 @@ struct Scenario {
   // How the run is rendered (skyherd run --video, skyherd render): the
   // render: block. It does not change the simulation.
   RenderSettings render;
+  // Wind and imperfect sensing (world/, docs/world.md): the wind: and
+  // sensing: blocks, off by default (no wind, exact observation).
+  WindSpec wind;
+  SensingSpecs sensing;
 
   // Number of integration steps in the full duration.
   std::int64_t max_steps() const;

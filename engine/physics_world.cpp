@@ -15,6 +15,7 @@
 
 #include "core/errors.hpp"
 #include "core/integrator.hpp"
+#include "world/wind.hpp"  // wind_euler_step (inline)
 
 namespace skyherd {
 namespace {
@@ -182,11 +183,12 @@ PhysicsWorld::PhysicsWorld(const EngineConfig& cfg, const WorldState& initial) {
 
 PhysicsWorld::~PhysicsWorld() = default;
 
-void PhysicsWorld::step(const std::vector<Vec3>& a_mps2, WorldState* state) {
+void PhysicsWorld::step(const std::vector<Vec3>& a_mps2, WorldState* state,
+                        const std::vector<Vec3>* wind_mps) {
   Impl& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(m.n_agents);
   if (!state || a_mps2.size() != n || state->p_m.size() != n || state->v_mps.size() != n ||
-      state->n_sheep != m.cfg.n_sheep)
+      state->n_sheep != m.cfg.n_sheep || (wind_mps && wind_mps->size() != n))
     throw std::invalid_argument("PhysicsWorld::step: state and accelerations must hold n_sheep + 1 agents");
   const double dt = m.cfg.dt_s;
   Vec3* p = state->p_m.data();
@@ -196,7 +198,12 @@ void PhysicsWorld::step(const std::vector<Vec3>& a_mps2, WorldState* state) {
   if (!m.dynamics) {
     // The paper's difference equations, explicit Euler: the position uses the
     // velocity of step k, not the updated one.
-    for (int i = 0; i < m.n_agents; ++i) euler_step(&p[i], &v[i], a[i], dt);
+    if (wind_mps) {
+      const Vec3* w = wind_mps->data();
+      for (int i = 0; i < m.n_agents; ++i) wind_euler_step(&p[i], &v[i], a[i], w[i], dt);
+    } else {
+      for (int i = 0; i < m.n_agents; ++i) euler_step(&p[i], &v[i], a[i], dt);
+    }
     state->step += 1;
     m.check_finite(*state);
     for (int i = 0; i < m.n_agents; ++i) m.agent[i]->getWorldTransform().setOrigin(to_bt(p[i]));
@@ -208,7 +215,8 @@ void PhysicsWorld::step(const std::vector<Vec3>& a_mps2, WorldState* state) {
       btRigidBody* b = m.bodies[i].get();
       b->getWorldTransform().setOrigin(to_bt(p[i]));
       b->setInterpolationWorldTransform(b->getWorldTransform());
-      b->setLinearVelocity(to_bt(v[i]));
+      // With wind the body moves at its ground velocity v + w.
+      b->setLinearVelocity(to_bt(wind_mps ? Vec3(v[i] + (*wind_mps)[i]) : v[i]));
       b->setAngularVelocity(btVector3(0, 0, 0));
     }
     // maxSubSteps = 0: one step of exactly dt (the defaults would simulate
@@ -217,7 +225,8 @@ void PhysicsWorld::step(const std::vector<Vec3>& a_mps2, WorldState* state) {
     for (int i = 0; i < m.n_agents; ++i) {
       const btRigidBody* b = m.bodies[i].get();
       p[i] = to_vec(b->getWorldTransform().getOrigin());
-      v[i] = to_vec(b->getLinearVelocity()) + a[i] * dt;
+      const Vec3 ground = to_vec(b->getLinearVelocity());
+      v[i] = (wind_mps ? Vec3(ground - (*wind_mps)[i]) : ground) + a[i] * dt;
     }
     state->step += 1;
     m.check_finite(*state);

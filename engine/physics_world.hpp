@@ -40,7 +40,11 @@ class PhysicsWorld {
   // One step: p += v dt, v += a dt (a indexed like the agents), step += 1,
   // then contact detection at the new positions. With bounce, Bullet moves the
   // bodies and its contact impulses change v before a is added.
-  void step(const std::vector<Vec3>& a_mps2, WorldState* state);
+  // wind_mps (wind:, docs/world.md): the wind at every agent at step k; v is
+  // then the velocity relative to the air and p += (v + w) dt. Null: no wind
+  // (euler_step itself, so the bits are those of a run without wind).
+  void step(const std::vector<Vec3>& a_mps2, WorldState* state,
+            const std::vector<Vec3>* wind_mps = nullptr);
 
   // Contacts at the positions of the last step (or the initial ones), one per
   // touching pair, sorted by (a, b) lexicographically. Ground contacts are

@@ -65,6 +65,9 @@ std::string summary_json(const Scenario& s, const RunOutcome& out, const AuditRe
   j["cap_violations"] = safety.cap_violations();
   j["altitude_violations"] = safety.altitude.count;
   j["audit_clean"] = safety.clean();
+  // The audit's named separation profiles (docs/audit.md), events per profile
+  // under its name: profile_events_contact, ..._loss_of_separation, ...
+  for (const ProfileResult& p : safety.profiles) j["profile_events_" + p.profile.name] = p.events;
   j["navigator_replans"] = nav.replans;
   j["navigator_infeasible_replans"] = nav.infeasible_replans;
   j["navigator_saturations"] = out.navigator_saturations;

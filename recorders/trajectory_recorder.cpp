@@ -18,7 +18,10 @@ void TrajectoryRecorder::start(const Scenario& s, const WorldState&) {
   f_ = std::fopen(path_.c_str(), "wb");
   if (!f_) throw WriteError(path_, errno);
   clock_ = std::make_unique<StepClock>(s.dt_s);
-  buf_ = "step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az\n";
+  // wind: three more columns, the wind at the agent (its ground velocity is
+  // v + w); absent without wind, so such files keep their bytes.
+  buf_ = s.wind.active() ? "step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az,wx,wy,wz\n"
+                         : "step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az\n";
 }
 
 void TrajectoryRecorder::record(const StepRecord& r) {
@@ -35,6 +38,11 @@ void TrajectoryRecorder::record(const StepRecord& r) {
       for (int c = 0; c < 3; ++c) {
         buf_ += ',';
         append_number(&buf_, (*x)[c]);
+      }
+    if (r.wind_mps)
+      for (int c = 0; c < 3; ++c) {
+        buf_ += ',';
+        append_number(&buf_, (*r.wind_mps)[i][c]);
       }
     buf_ += '\n';
   }

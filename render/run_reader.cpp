@@ -49,10 +49,12 @@ class LineReader {
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(path_, static_cast<int>(std::min<long>(line_no_, INT_MAX)), 0, "", what);
   }
-  void expect_header(const std::string& header) {
+  // `also`: a second accepted header (trajectory.csv with wind columns).
+  void expect_header(const std::string& header, const std::string& also = "") {
     std::string_view h;
     if (!next(&h)) fail("empty file, expected the header " + header);
-    if (h != header) fail("unexpected header '" + excerpt(h) + "', expected " + header);
+    if (h != header && (also.empty() || h != also))
+      fail("unexpected header '" + excerpt(h) + "', expected " + header);
   }
 
  private:
@@ -93,7 +95,9 @@ std::int64_t to_int(const LineReader& r, std::string_view s, const char* what) {
 
 void read_trajectory(const std::string& path, int n_agents, const std::function<void(const Sample&)>& f) {
   LineReader r(path);
-  r.expect_header("step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az");
+  // With wind: wx, wy, wz follow (not drawn; the first 8 fields are read).
+  r.expect_header("step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az",
+                  "step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az,wx,wy,wz");
   Sample s;
   s.p_m.reserve(static_cast<size_t>(n_agents));
   std::string_view line, fld[8];

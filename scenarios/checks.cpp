@@ -154,7 +154,24 @@ void check_render(const Scenario& s, const Locations& w) {
   }
 }
 
+// sensing.*.delay_steps: the tick keeps the last d + 1 states of every agent
+// (world/sensing.hpp, 49 bytes an agent a step): at most 4 GiB.
+void check_sensing_memory(const Scenario& s, const Locations& w) {
+  const int d = std::max(s.sensing.navigator.delay_steps, s.sensing.sheep.delay_steps);
+  const double bytes = (d + 1.0) * (s.sheep.count + 1.0) * 49.0;
+  const std::string key = s.sensing.navigator.delay_steps >= s.sensing.sheep.delay_steps
+                              ? "sensing.navigator.delay_steps"
+                              : "sensing.sheep.delay_steps";
+  char gib[32];
+  std::snprintf(gib, sizeof gib, "%.3g", bytes / 1073741824.0);
+  relation(bytes <= 4294967296.0, w, key, "sheep.count",
+           "delay_steps = " + std::to_string(d) + " with " + std::to_string(s.sheep.count) +
+               " sheep needs a sensing history of about " + gib + " GiB",
+           "(delay_steps + 1) x (sheep.count + 1) x 49 bytes at most 4 GiB");
+}
+
 void check_relations(const Scenario& s, const Locations& w) {
+  check_sensing_memory(s, w);
   relation(s.duration_s >= s.dt_s, w, "duration", "dt",
            "duration = " + sec(s.duration_s) + " is shorter than dt = " + sec(s.dt_s),
            "duration >= dt");

@@ -598,13 +598,81 @@ std::vector<Entry> output_rows() {
   };
 }
 
+// Wind and imperfect sensing (docs/world.md; issue 14): off by default, and
+// then to_yaml leaves the blocks out (only_written_when_set), so a scenario
+// without them writes the same bytes as before they existed.
+Entry optional_block(Entry e) {
+  e.only_written_when_set = true;
+  return e;
+}
+
+// The wind: block (WindSpec, world/wind.hpp). Bounds: a mean or gust speed
+// of kMaxWind_mps is a storm no small drone flies in; beyond it is a typo.
+std::vector<Entry> wind_rows() {
+  Entry mean = vec3("wind.mean", "m/s", "steady wind, the same everywhere", FIELD(wind.mean_mps));
+  mean.range = Range{-kMaxWind_mps, false, kMaxWind_mps, false};
+  mean.default_value = Vec3(Vec3::Zero());
+  const Range wind_speed{0, false, kMaxWind_mps, false};
+  return {
+      optional_block(mean),
+      optional_block(flag("wind.turbulence", false,
+                          "low-altitude Dryden turbulence (MIL-F-8785C), per agent along its path",
+                          FIELD(wind.turbulence))),
+      optional_block(real("wind.dryden.w20", wind_speed, 15 * 0.514444, "m/s",
+                          "W20, wind speed at 20 ft that sets the turbulence intensities (light "
+                          "15 kt, moderate 30 kt, severe 45 kt)",
+                          FIELD(wind.dryden.w20_mps))),
+      optional_block(real("wind.dryden.min_airspeed", Range{0, true, kMaxWind_mps, false}, 1.0,
+                          "m/s", "floor of the airspeed V in the filters' time scales L / V",
+                          FIELD(wind.dryden.min_airspeed_mps))),
+      optional_block(flag("wind.navigator_knows_mean", false,
+                          "the dwa internal model moves its predicted drones with wind.mean (never "
+                          "the turbulence)",
+                          FIELD(wind.navigator_knows_mean))),
+  };
+}
+
+// The sensing: block (SensingSpec, world/sensing.hpp), for the navigator's
+// observation of the sheep and each sheep's of the others and the navigator.
+std::vector<Entry> sensing_rows() {
+  const Range dropout{0, false, 1, true};  // [0, 1)
+  std::vector<Entry> out = {
+      real("sensing.navigator.position_noise", kNonNegative, 0.0, "m",
+           "standard deviation of the noise on each observed sheep position component",
+           FIELD(sensing.navigator.position_noise_m)),
+      real("sensing.navigator.velocity_noise", kNonNegative, 0.0, "m/s",
+           "standard deviation of the noise on each observed sheep velocity component",
+           FIELD(sensing.navigator.velocity_noise_mps)),
+      integer("sensing.navigator.delay_steps", 0, kMaxDelaySteps, 0,
+              "the navigator sees the sheep as they were this many steps ago",
+              FIELD(sensing.navigator.delay_steps)),
+      real("sensing.navigator.dropout", dropout, 0.0, "",
+           "probability that one observation of one sheep at one step is lost",
+           FIELD(sensing.navigator.dropout)),
+      real("sensing.sheep.position_noise", kNonNegative, 0.0, "m",
+           "the same for what each sheep observes of the other sheep and the navigator",
+           FIELD(sensing.sheep.position_noise_m)),
+      real("sensing.sheep.velocity_noise", kNonNegative, 0.0, "m/s",
+           "standard deviation of the noise on each observed velocity component",
+           FIELD(sensing.sheep.velocity_noise_mps)),
+      integer("sensing.sheep.delay_steps", 0, kMaxDelaySteps, 0,
+              "each sheep sees the others as they were this many steps ago",
+              FIELD(sensing.sheep.delay_steps)),
+      real("sensing.sheep.dropout", dropout, 0.0, "",
+           "probability that one observation of one agent by one sheep at one step is lost",
+           FIELD(sensing.sheep.dropout)),
+  };
+  for (Entry& e : out) e = optional_block(e);
+  return out;
+}
+
 #undef FIELD
 
 std::vector<Entry> build_table() {
   std::vector<Entry> all;
   for (auto part : {run_rows(), sheep_rows(), strombom_sheep_rows(), placement_rows(),
                     navigator_rows(), strombom_rows(), baseline_rows(), dwa_rows(), render_rows(),
-                    output_rows()})
+                    output_rows(), wind_rows(), sensing_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
 }
@@ -657,6 +725,10 @@ const Range kSpread{0, false, kMaxLength_m, false};
 
 std::string allowed_point(const std::string& unit) {
   return with_unit("3 finite numbers [x, y, z], each " + bound_text(kCoordinate, false), unit);
+}
+
+const Range& vec3_range(const Entry& e) {
+  return std::isfinite(e.range.lo) ? e.range : kCoordinate;
 }
 
 std::string allowed_length(const Range& r) {
@@ -751,6 +823,9 @@ std::string allowed(const Entry& e) {
       return "one of: " + names;
     }
     case Kind::Vec3:
+      if (e.unit != "m")  // a velocity (wind.mean): its own bounds
+        return with_unit("3 finite numbers [x, y, z], each " + bound_text(vec3_range(e), false),
+                         e.unit);
       return allowed_point(e.unit);
     case Kind::Vec3List:
       return with_unit("a list of [x, y, z] positions, each coordinate " +

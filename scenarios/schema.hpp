@@ -59,6 +59,10 @@ struct Entry {
   Getter get = nullptr;
   Setter set = nullptr;
 
+  // wind: and sensing: (off by default): to_yaml writes the rows of such a
+  // block only when one of them differs from its default.
+  bool only_written_when_set = false;
+
   bool required() const { return !default_value && default_from.empty(); }
   bool conditional() const { return !when_key.empty(); }
 };
@@ -98,9 +102,14 @@ constexpr double kMaxCoordinate_m = 1e6;  // |x|, |y|, |z| of every position
 constexpr double kMaxLength_m = 1e6;      // every radius, distance, spread [m]
 constexpr double kMaxCap = 1e3;           // every speed cap [m/s] and acceleration cap [m/s^2]
 constexpr double kMaxDuration_s = 1e7;    // duration [s] (about 116 days)
+constexpr double kMaxWind_mps = 50;       // |component| of the mean wind, W20, min_airspeed [m/s]
+constexpr std::int64_t kMaxDelaySteps = 100000;  // sensing.*.delay_steps
 extern const Range kCoordinate;           // [-kMaxCoordinate_m, kMaxCoordinate_m]
 extern const Range kSpread;               // a cluster's spread: [0, kMaxLength_m]
 
+// The range of each component of a Vec3 row: its own (wind.mean), else
+// kCoordinate (every position).
+const Range& vec3_range(const Entry& e);
 // "3 finite numbers [x, y, z], each from -1000000 to 1000000, in m".
 std::string allowed_point(const std::string& unit);
 // "a finite number from 0 to 1000000, in m".

@@ -19,15 +19,16 @@ using schema::Kind;
 using schema::Value;
 using yaml::Source;
 
-// A position: every coordinate within schema::kCoordinate.
+// A position: every coordinate within schema::kCoordinate (or the row's
+// own range: a wind velocity).
 Vec3 read_vec3(const YAML::Node& n, const std::string& path, const Loc& at, const Source& src,
-               const std::string& allowed) {
+               const std::string& allowed, const schema::Range& range = schema::kCoordinate) {
   if (!n.IsSequence() || n.size() != 3) yaml::expected(at, path, "3 numbers [x, y, z]", n, allowed);
   Vec3 v;
   int i = 0;
   for (const yaml::Item& item : yaml::items_of(n, path, at, src, allowed)) {
     v[i] = yaml::read_number(item.value, item.path, item.at, allowed);
-    if (!schema::in_range(schema::kCoordinate, v[i]))
+    if (!schema::in_range(range, v[i]))
       yaml::out_of_range(item.value, item.path, item.at, allowed);
     ++i;
   }
@@ -131,7 +132,7 @@ class Reader {
         return schema::EnumValue{*v};
       }
       case Kind::Vec3:
-        return read_vec3(n, e.path, at, src, allowed);
+        return read_vec3(n, e.path, at, src, allowed, schema::vec3_range(e));
       case Kind::Vec3List:
         return vec3_list(e, n, at, src);
       case Kind::ClusterList:

@@ -67,6 +67,17 @@ void write_entry(const Entry& e, const Scenario& s, size_t depth, std::string* o
   }
 }
 
+// An optional block (wind:, sensing:) is written when one of its rows
+// differs from its default: its top-level section, compared as text.
+bool block_is_set(const Entry& row, const Scenario& s) {
+  const std::string top = row.path.substr(0, row.path.find('.'));
+  for (const Entry& e : schema::entries()) {
+    if (e.path.compare(0, top.size() + 1, top + ".") != 0 || !e.default_value) continue;
+    if (schema::format_value(e, e.get(s)) != schema::format_value(e, *e.default_value)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string to_yaml(const Scenario& s) {
@@ -75,6 +86,7 @@ std::string to_yaml(const Scenario& s) {
   std::vector<std::string> open;
   for (const Entry& e : schema::entries()) {
     if (!schema::is_active(e, s)) continue;
+    if (e.only_written_when_set && !block_is_set(e, s)) continue;
     const std::vector<std::string> parts = split(e.path);
     open_sections(parts, &open, &out);
     write_entry(e, s, parts.size() - 1, &out);

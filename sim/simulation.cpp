@@ -1,5 +1,6 @@
 #include "sim/simulation.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,10 @@
 namespace skyherd {
 
 namespace {
+
+// sensing.sheep.*: the radius the sheep model is built with when the sensing
+// has already chosen what each sheep sees: every agent it is given counts.
+constexpr double kSensedSheepRadius_m = 1e9;
 
 WorldState initial_world(const Scenario& s) {
   WorldState st;
@@ -43,6 +48,44 @@ void Simulation::reset(std::optional<std::uint64_t> seed) {
   nav_obs_step_ = -1;
   started_ = false;
   deliver();  // sheep that start within the goal radius
+  const int n_agents = static_cast<int>(run_.world.p_m.size());
+  wind_.reset();
+  if (s_.wind.active()) {
+    wind_ = std::make_unique<WindField>(s_.wind, s_.dt_s, s_.seed, n_agents);
+    wind_mps_.assign(n_agents, Vec3::Zero());
+  }
+  sensing_history_.reset();
+  sensed_sheep_.reset();
+  if (s_.sensing.navigator.active() || s_.sensing.sheep.active()) {
+    const int d = std::max(s_.sensing.navigator.delay_steps, s_.sensing.sheep.delay_steps);
+    sensing_history_ = std::make_unique<SensingHistory>(n_agents, d);
+    record_sensing_history();
+  }
+  if (s_.sensing.sheep.active()) {
+    // The sheep's own range test is the sensing's, on the true positions
+    // (world/sensing.hpp): the model then takes every agent it is given.
+    Scenario wide = s_;
+    wide.sheep.sensing_radius_m = kSensedSheepRadius_m;
+    sensed_sheep_ = make_world_sheep_behaviour(wide);
+  }
+}
+
+// The state of step k as the observers measure it (after delivery: a sheep
+// delivered at k is not seen from k on, with delay from k + d on).
+void Simulation::record_sensing_history() {
+  if (!sensing_history_) return;
+  const WorldState& st = run_.world;
+  agents_delivered_.assign(st.p_m.size(), 0);
+  for (int i = 0; i < st.n_sheep; ++i) agents_delivered_[i] = st.delivered[i];
+  sensing_history_->record(st.step, st.p_m, st.v_mps, agents_delivered_);
+}
+
+// The wind at every agent at p(k), before anything acts on step k.
+void Simulation::sample_wind() {
+  if (!wind_) return;
+  const WorldState& st = run_.world;
+  const double t = time_s();
+  for (int i = 0; i < static_cast<int>(st.p_m.size()); ++i) wind_mps_[i] = wind_->sample(i, t, st.p_m[i]);
 }
 
 const NavigatorObservation& Simulation::observe() {
@@ -56,6 +99,10 @@ const NavigatorObservation& Simulation::observe() {
   nav_obs_.v_mps = st.v_mps[nav];
   nav_obs_.goal_m = s_.goal_m;
   nav_obs_.goal_radius_m = s_.goal_radius_m;
+  if (s_.sensing.navigator.active()) {
+    observe_sensed();
+    return nav_obs_;
+  }
   nav_obs_.sheep_ids = sheep_within(st.p_m.data(), st.n_sheep, nav_obs_.p_m, s_.navigator.sensing_radius_m);
   if (run_.delivery.count > 0) {  // delivered sheep are no longer observed
     std::vector<int> seen;
@@ -72,11 +119,66 @@ const NavigatorObservation& Simulation::observe() {
   return nav_obs_;
 }
 
+// sensing.navigator.*: the sheep the navigator measured at m = k - d
+// (within R_d on the true positions, not dropped), with noise; its own state
+// exact (world/sensing.hpp).
+void Simulation::observe_sensed() {
+  const WorldState& st = run_.world;
+  sense_candidates_.resize(st.n_sheep);
+  for (int i = 0; i < st.n_sheep; ++i) sense_candidates_[i] = i;
+  sense_agents(s_.sensing.navigator, s_.seed, ObserverKind::Navigator, *sensing_history_,
+               st.navigator_index(), st.step, s_.navigator.sensing_radius_m, sense_candidates_, &sensed_);
+  nav_obs_.sheep_ids.clear();
+  nav_obs_.sheep_p_m.clear();
+  nav_obs_.sheep_v_mps.clear();
+  for (const SensedAgent& a : sensed_) {
+    nav_obs_.sheep_ids.push_back(a.agent);
+    nav_obs_.sheep_p_m.push_back(a.p_m);
+    nav_obs_.sheep_v_mps.push_back(a.v_mps);
+  }
+}
+
+// sensing.sheep.*: each undelivered sheep's acceleration from its own
+// observation (the sheep and the navigator it measured at m = k - d, within
+// R_s on the true positions, with noise; its own state exact): one
+// population per sheep, the sheep first and the only active one.
+void Simulation::sheep_accelerations_sensed() {
+  WorldState& st = run_.world;
+  const int nav = st.navigator_index();
+  sense_candidates_.resize(st.n_agents());
+  for (int i = 0; i < st.n_agents(); ++i) sense_candidates_[i] = i;
+  for (int i = 0; i < st.n_sheep; ++i) {
+    a_[i] = Vec3::Zero();
+    if (st.is_delivered(i)) continue;
+    sense_agents(s_.sensing.sheep, s_.seed, ObserverKind::Sheep, *sensing_history_, i, st.step,
+                 s_.sheep.sensing_radius_m, sense_candidates_, &sensed_);
+    live_ids_.assign(1, i);
+    live_p_.assign(1, st.p_m[i]);
+    live_v_.assign(1, st.v_mps[i]);
+    Vec3 nav_p = Vec3::Zero();
+    bool sees_nav = false;
+    for (const SensedAgent& a : sensed_) {
+      if (a.agent == nav) {
+        nav_p = a.p_m;
+        sees_nav = true;
+        continue;
+      }
+      live_ids_.push_back(a.agent);
+      live_p_.push_back(a.p_m);
+      live_v_.push_back(a.v_mps);
+    }
+    const SheepPopulation pop{live_p_.data(), live_v_.data(), static_cast<int>(live_p_.size()),
+                              sees_nav ? &nav_p : nullptr, 1, live_ids_.data(), st.step};
+    sensed_sheep_->accelerations(pop, &a_[i]);
+  }
+}
+
 // The sheep model over the undelivered sheep (all of them, or packed with
 // their ids: a model with per-sheep state keys it by id).
 void Simulation::sheep_accelerations() {
   WorldState& st = run_.world;
   const int nav = st.navigator_index();
+  if (sensed_sheep_) return sheep_accelerations_sensed();
   if (run_.delivery.count == 0) {
     const SheepPopulation pop{st.p_m.data(), st.v_mps.data(), st.n_sheep, &st.p_m[nav], -1, nullptr, st.step};
     sheep_->accelerations(pop, a_.data());
@@ -125,6 +227,7 @@ bool Simulation::tick(const Vec3* external) {
   }
   WorldState& st = run_.world;
   const int nav = st.navigator_index();
+  sample_wind();                                              // the wind at p(k)
   observe();                                                  // 1.
   sheep_accelerations();                                      // 2.
   const Vec3 cmd = navigator_command(external);               // 3.
@@ -158,6 +261,7 @@ void Simulation::fill_record(bool external, bool saturated) {
   r.contacts_begun = static_cast<int>(run_.contacts.events().size() - events_before);
   const NavigatorStatus& status = navigator_->status();
   r.navigator = &status;
+  r.wind_mps = wind_ ? &wind_mps_ : nullptr;
   r.replanned = status.replans != mem.last_replans;
   mem.last_replans = status.replans;
   r.mode_changed = status.mode != mem.last_mode;
@@ -181,8 +285,12 @@ bool Simulation::at_end() const {
 
 void Simulation::advance() {
   WorldState& st = run_.world;
+  // Each agent's turbulence moves on from its p(k), v(k) (the wind of step
+  // k was sampled before anything acted).
+  if (wind_)
+    for (int i = 0; i < st.n_agents(); ++i) wind_->advance(i, st.step, st.p_m[i], st.v_mps[i]);
   // The engine checks the new state is finite and names the agent and step.
-  world_->step(a_, &st);
+  world_->step(a_, &st, wind_ ? &wind_mps_ : nullptr);
   // Delivered sheep stay put even if a bounce pushed their body.
   for (int i = 0; i < st.n_sheep && run_.delivery.count > 0; ++i)
     if (st.is_delivered(i)) {
@@ -190,6 +298,7 @@ void Simulation::advance() {
       st.v_mps[i] = Vec3::Zero();
     }
   deliver();
+  record_sensing_history();
 }
 
 // goal.deliver: every undelivered sheep now within the goal radius is

@@ -28,6 +28,8 @@
 #include "engine/physics_world.hpp"
 #include "sim/recorder.hpp"
 #include "sim/run_state.hpp"
+#include "world/sensing.hpp"
+#include "world/wind.hpp"
 
 namespace skyherd {
 
@@ -86,6 +88,11 @@ class Simulation {
   void advance();
   void deliver();
   void check_finite(const std::vector<Vec3>& x, const char* quantity) const;
+  // Wind and imperfect sensing (docs/world.md), each skipped when off.
+  void sample_wind();
+  void record_sensing_history();
+  void observe_sensed();
+  void sheep_accelerations_sensed();
 
   Scenario s_;
   StepClock clock_;
@@ -99,6 +106,14 @@ class Simulation {
   std::unique_ptr<Navigator> navigator_;
   RecorderList recorders_;
   bool started_ = false;  // recorders saw start()
+  // Run state of the world's extensions (docs/world.md), null when off: every
+  // agent's turbulence filter (wind:), the last d + 1 states the observers
+  // measure from (sensing:), and the sheep model over one sheep's
+  // observation (sensing.sheep.*: each sheep sees its own noisy view).
+  std::unique_ptr<WindField> wind_;
+  std::vector<Vec3> wind_mps_;  // the wind at each agent at step k (the record's)
+  std::unique_ptr<SensingHistory> sensing_history_;
+  std::unique_ptr<SheepBehaviour> sensed_sheep_;
 
   // Per-tick scratch (no state: rebuilt every tick).
   NavigatorObservation nav_obs_;
@@ -108,6 +123,9 @@ class Simulation {
   std::vector<Contact> live_contacts_;  // contacts() once a sheep is delivered
   std::vector<int> live_ids_;
   std::vector<Vec3> live_p_, live_v_, live_a_;
+  std::vector<std::uint8_t> agents_delivered_;  // sensing: flags of all N + 1 agents
+  std::vector<int> sense_candidates_;
+  std::vector<SensedAgent> sensed_;
 };
 
 }  // namespace skyherd

@@ -31,6 +31,10 @@ struct StepRecord {
   const ContactLog* contact_log = nullptr;
   int contacts_begun = 0;
 
+  // wind: the wind at every agent at p(k), step k (its ground velocity is
+  // v(k) + w(k)); null when the scenario has no wind.
+  const std::vector<Vec3>* wind_mps = nullptr;
+
   const NavigatorStatus* navigator = nullptr;  // after its act() at step k
   bool replanned = false;     // a new status.replans (always true at the first record)
   bool mode_changed = false;  // status.mode differs from the previous record's (or it is the first)

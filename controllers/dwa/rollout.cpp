@@ -6,10 +6,20 @@
 #include <limits>
 
 #include "core/integrator.hpp"
+#include "world/wind.hpp"  // wind_euler_step (inline)
 
 namespace skyherd {
 
 namespace {
+
+// One predicted step: euler_step, or with the known mean wind the world's
+// wind_euler_step (euler_step itself without it, so the bits stay).
+inline void predicted_step(const RolloutConfig& cfg, Vec3* p, Vec3* v, const Vec3& a, double dt) {
+  if (cfg.knows_wind)
+    wind_euler_step(p, v, a, cfg.wind_mps, dt);
+  else
+    euler_step(p, v, a, dt);
+}
 
 // The changed inputs are found by a direct scan (every unmarked sheep in
 // the box around the changed ones, against each of them) rather than per
@@ -45,7 +55,7 @@ void navigator_path(const PredictionStart& start, const Candidate& c, const Roll
   for (int j = 0; j < H; ++j) {
     const Vec3 a = candidate_acceleration(c, j * dt, v, cfg.nav_limits, dt, cfg.nav_tau_s);
     out->a_mps2[j] = a;
-    euler_step(&p, &v, a, dt);
+    predicted_step(cfg, &p, &v, a, dt);
     out->p_m[j + 1] = p;
   }
   out->v_end_mps = v;
@@ -319,7 +329,7 @@ void InternalModel::run(const PredictionStart& start, const NavigatorPath& nav, 
     out->min_sheep_pair_m = std::min(out->min_sheep_pair_m, min_pair);
     if (stop_if_infeasible && out->min_sheep_pair_m < contact) return stop("collision");
     if (j == H) break;
-    for (int i = 0; i < n; ++i) euler_step(&p_[i], &v_[i], a_[i], dt);
+    for (int i = 0; i < n; ++i) predicted_step(cfg_, &p_[i], &v_[i], a_[i], dt);
   }
   out->sheep_v_end_mps = v_;
 

@@ -37,6 +37,11 @@ struct RolloutConfig {
   double nav_tau_s = 0;         // the brake candidate's tracking time constant (>= dt_pred)
   double r_indiv_m = 0;
   double altitude_floor_m = 0;  // hard floor: below it the candidate is infeasible
+  // wind.navigator_knows_mean (docs/world.md): every predicted drone moves
+  // with this steady wind (its velocity relative to the air, as in the
+  // world); the turbulence and the gusts are never known. Off: no wind.
+  bool knows_wind = false;
+  Vec3 wind_mps = Vec3::Zero();
 };
 
 // A predicted rollout, steps 0..H (0 is the start).
