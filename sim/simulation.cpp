@@ -66,6 +66,7 @@ void Simulation::reset(std::optional<std::uint64_t> seed) {
     // (world/sensing.hpp): the model then takes every agent it is given.
     Scenario wide = s_;
     wide.sheep.sensing_radius_m = kSensedSheepRadius_m;
+    wide.sheep.strombom.r_s_m = kSensedSheepRadius_m;
     sensed_sheep_ = make_world_sheep_behaviour(wide);
   }
 }
@@ -139,14 +140,20 @@ void Simulation::observe_sensed() {
 }
 
 // sensing.sheep.*: each undelivered sheep's acceleration from its own
-// observation (the sheep and the navigator it measured at m = k - d, within
-// R_s on the true positions, with noise; its own state exact): one
-// population per sheep, the sheep first and the only active one.
+// observation (the sheep it measured at m = k - d within R_s, the navigator
+// within the model's navigator range, both on the true positions, with
+// noise; its own state exact): one population per sheep, the sheep first
+// and the only active one.
 void Simulation::sheep_accelerations_sensed() {
   WorldState& st = run_.world;
   const int nav = st.navigator_index();
-  sense_candidates_.resize(st.n_agents());
-  for (int i = 0; i < st.n_agents(); ++i) sense_candidates_[i] = i;
+  // Strömbom's sheep notice the navigator within r_s, the paper's within R_s.
+  const double nav_range_m = s_.sheep.model_type == SheepModelType::Strombom
+                                 ? s_.sheep.strombom.r_s_m
+                                 : s_.sheep.sensing_radius_m;
+  sense_candidates_.resize(st.n_sheep);
+  for (int i = 0; i < st.n_sheep; ++i) sense_candidates_[i] = i;
+  const std::vector<int> navigator_only(1, nav);
   for (int i = 0; i < st.n_sheep; ++i) {
     a_[i] = Vec3::Zero();
     if (st.is_delivered(i)) continue;
@@ -155,18 +162,17 @@ void Simulation::sheep_accelerations_sensed() {
     live_ids_.assign(1, i);
     live_p_.assign(1, st.p_m[i]);
     live_v_.assign(1, st.v_mps[i]);
-    Vec3 nav_p = Vec3::Zero();
-    bool sees_nav = false;
     for (const SensedAgent& a : sensed_) {
-      if (a.agent == nav) {
-        nav_p = a.p_m;
-        sees_nav = true;
-        continue;
-      }
       live_ids_.push_back(a.agent);
       live_p_.push_back(a.p_m);
       live_v_.push_back(a.v_mps);
     }
+    // The navigator's draws are keyed by (observer, navigator, m) like any
+    // other agent's: a call of its own changes none of them.
+    sense_agents(s_.sensing.sheep, s_.seed, ObserverKind::Sheep, *sensing_history_, i, st.step,
+                 nav_range_m, navigator_only, &sensed_);
+    const bool sees_nav = !sensed_.empty();
+    const Vec3 nav_p = sees_nav ? sensed_[0].p_m : Vec3::Zero();
     const SheepPopulation pop{live_p_.data(), live_v_.data(), static_cast<int>(live_p_.size()),
                               sees_nav ? &nav_p : nullptr, 1, live_ids_.data(), st.step};
     sensed_sheep_->accelerations(pop, &a_[i]);
