@@ -170,5 +170,26 @@ render:                     # skyherd run --video, skyherd render (docs/render.m
   grid: 10                  # ground grid spacing [m]
   min_pixel_radius: 2.5     # spheres never drawn smaller than this on screen; 0: true size [px]
 
+# The paper's world is still air, observed exactly (docs/model.md, "Wind" and
+# "Imperfect sensing", extensions beyond the paper): both blocks off.
+wind:
+  mean: [0, 0, 0]           # steady wind [m/s]
+  turbulence: false         # low-altitude Dryden turbulence (MIL-F-8785C)
+  dryden:
+    w20: 7.71666            # wind at 20 ft setting the intensities: light, 15 kt [m/s]
+    min_airspeed: 1         # floor of the airspeed in the filters' time scales [m/s]
+  navigator_knows_mean: false  # the dwa internal model moves with wind.mean
+sensing:
+  navigator:                # what the navigator sees of the sheep
+    position_noise: 0       # noise per position component, standard deviation [m]
+    velocity_noise: 0       # noise per velocity component, standard deviation [m/s]
+    delay_steps: 0          # the sheep as they were this many steps ago
+    dropout: 0              # probability that one observation is lost
+  sheep:                    # what each sheep sees of the others and the navigator
+    position_noise: 0
+    velocity_noise: 0
+    delay_steps: 0
+    dropout: 0
+
 output:
   record_every: 1           # write every k-th step to trajectory.csv

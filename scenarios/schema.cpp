@@ -672,7 +672,7 @@ std::vector<Entry> build_table() {
   std::vector<Entry> all;
   for (auto part : {run_rows(), sheep_rows(), strombom_sheep_rows(), placement_rows(),
                     navigator_rows(), strombom_rows(), baseline_rows(), dwa_rows(), render_rows(),
-                    output_rows(), wind_rows(), sensing_rows()})
+                    wind_rows(), sensing_rows(), output_rows()})
     all.insert(all.end(), part.begin(), part.end());
   return all;
 }
