@@ -3,8 +3,8 @@
 
 Reads BATCH_DIR/results.csv (one row per run, skyherd batch) and prints one Markdown table row per
 (AXIS value, navigator): runs, successes, the success rate with its exact (Clopper-Pearson) 95 %
-interval, the median [q1, q3] completion time of the successful runs, the mean contact events and
-the mean loss-of-separation events of the audit's built-in profile (summary.json's
+interval, the median [q1, q3] completion time of the successful runs, the mean number of sheep in the goal at the
+end, the mean contact events (of which with the ground) and the mean loss-of-separation events of the audit's built-in profile (summary.json's
 profile_events_loss_of_separation) per run. Standard library only.
 
     python3 scripts/world_results.py runs/wind wind.mean
@@ -93,8 +93,8 @@ def main(argv):
     for r in rows:
         cells.setdefault((r[axis], r["navigator.type"]), []).append(r)
     print(f"| {axis} | navigator | runs | success | rate [95 % CI, exact] | completion [s]: median [q1, q3] "
-          "| contacts / run | loss of separation / run |")
-    print("|---|---|---:|---:|---|---|---:|---:|")
+          "| in goal at end / run | contacts / run (ground) | loss of separation / run |")
+    print("|---|---|---:|---:|---|---|---:|---:|---:|")
     for (value, nav), rs in cells.items():
         done = [r for r in rs if r.get("success") in ("true", "false")]
         k = sum(1 for r in done if r["success"] == "true")
@@ -103,12 +103,14 @@ def main(argv):
         times = sorted(t for t in (number(r, "completion_time_s") for r in done if r["success"] == "true") if t is not None)
         t = "-" if not times else f"{quantile(times, 0.5):.1f} [{quantile(times, 0.25):.1f}, {quantile(times, 0.75):.1f}]"
         contacts = [number(r, "contact_events") for r in done]
+        ground = [number(r, "ground_contact_events") for r in done]
+        in_goal = [number(r, "sheep_in_goal") for r in done]
         los = [number(r, "profile_events_loss_of_separation") for r in done]
         mean = lambda xs: sum(xs) / len(xs) if xs and None not in xs else math.nan
         failed = len(rs) - n
         runs = f"{len(rs)}" + (f" ({failed} failed)" if failed else "")
         print(f"| {value} | {nav} | {runs} | {k}/{n} | {k / n if n else math.nan:.2f} [{lo:.2f}, {hi:.2f}] | {t} "
-              f"| {mean(contacts):.1f} | {mean(los):.1f} |")
+              f"| {mean(in_goal):.1f} | {mean(contacts):.1f} ({mean(ground):.1f}) | {mean(los):.1f} |")
     return 0
 
 
