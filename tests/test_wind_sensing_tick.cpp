@@ -16,12 +16,16 @@
 #include "controllers/dwa/rollout.hpp"
 #include "controllers/dwa_navigator.hpp"
 #include "recorders/summary_recorder.hpp"
+#include "recorders/trajectory_recorder.hpp"
+#include "render/run_reader.hpp"
 #include "scenarios/scenario_io.hpp"
 #include "sim/simulation.hpp"
 #include "tests/test_support.hpp"
 
 namespace skyherd {
 namespace {
+
+namespace fs = std::filesystem;
 
 using test::contains;
 using test::kTwoSheepIdle;
@@ -313,6 +317,34 @@ TEST(WindSensingTick, SameBitsWhateverTheThreadCount) {
   other.push_back("seed=8");
   const StateRecorder d = run_all(load_scenario(kPaper, other));
   EXPECT_NE(a.w[5], d.w[5]);  // the draws follow the seed
+}
+
+TEST(WindTick, TrajectoryHasWindColumnsOnlyWithWindAndRenderReadsThem) {
+  for (const bool windy : {false, true}) {
+    const fs::path dir = test::scratch_path("wind", windy ? "on" : "off");
+    fs::create_directories(dir);
+    const std::string path = (dir / "trajectory.csv").string();
+    Scenario s = parse_scenario(kTwoSheepIdle + (windy ? "wind: {mean: [1, 0, 0]}\n" : ""), "s.yaml");
+    {
+      TrajectoryRecorder rec(path);
+      Simulation sim(s);
+      sim.add_recorder(&rec);
+      while (sim.step()) {
+      }
+      sim.finish();
+    }
+    const std::string text = test::read_text(path);
+    const std::string header = text.substr(0, text.find('\n'));
+    EXPECT_EQ(header, windy ? "step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az,wx,wy,wz"
+                            : "step,t,agent,role,x,y,z,vx,vy,vz,ax,ay,az");
+    // Row 1 is sheep 0 at step 0: the wind [1, 0, 0] closes it.
+    const std::string row = text.substr(header.size() + 1, text.find('\n', header.size() + 1) - header.size() - 1);
+    EXPECT_EQ(windy, row.size() > 6 && row.substr(row.size() - 6) == ",1,0,0") << row;
+    int samples = 0;
+    read_trajectory(path, 3, [&](const Sample&) { ++samples; });
+    EXPECT_EQ(samples, static_cast<int>(s.max_steps()) + 1);
+    fs::remove_all(dir);
+  }
 }
 
 // -------------------------------------------------------------- summary
