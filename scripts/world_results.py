@@ -13,6 +13,7 @@ profile_events_loss_of_separation) per run. Standard library only.
 import csv
 import math
 import os
+import re
 import sys
 
 
@@ -67,6 +68,12 @@ def self_test():
     print("self-test: ok")
 
 
+def label(value):
+    """A sensing section as its noise levels ("navigator 0.5 m, sheep 0.5 m"); other values as given."""
+    found = re.findall(r"(navigator|sheep): \{position_noise: ([0-9.e+-]+)\}", value)
+    return ", ".join(f"{who} {x} m" for who, x in found) if found else value
+
+
 def number(row, key):
     v = row.get(key, "")
     try:
@@ -109,7 +116,7 @@ def main(argv):
         mean = lambda xs: sum(xs) / len(xs) if xs and None not in xs else math.nan
         failed = len(rs) - n
         runs = f"{len(rs)}" + (f" ({failed} failed)" if failed else "")
-        print(f"| {value} | {nav} | {runs} | {k}/{n} | {k / n if n else math.nan:.2f} [{lo:.2f}, {hi:.2f}] | {t} "
+        print(f"| {label(value)} | {nav} | {runs} | {k}/{n} | {k / n if n else math.nan:.2f} [{lo:.2f}, {hi:.2f}] | {t} "
               f"| {mean(in_goal):.1f} | {mean(contacts):.1f} ({mean(ground):.1f}) | {mean(los):.1f} |")
     return 0
 
