@@ -31,6 +31,10 @@ RolloutConfig rollout_config(const Scenario& s) {
   // feasibility test's 2 r_indiv is smaller).
   c.obstacle_watch_m = 2.0 * std::max(s.r_safe_m, s.r_indiv_m);
   c.obstacles = scenario_obstacle_set(s, c.obstacle_watch_m);
+  // Only the mean wind, and only when the scenario says the navigator knows
+  // it: the turbulence is never in the internal model (the mismatch is the point).
+  c.knows_wind = s.wind.navigator_knows_mean && s.wind.mean_mps != Vec3::Zero();
+  c.wind_mps = c.knows_wind ? s.wind.mean_mps : Vec3::Zero();
   return c;
 }
 

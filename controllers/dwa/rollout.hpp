@@ -44,6 +44,11 @@ struct RolloutConfig {
   // obstacle_watch_m (the clearance critic's 2 r_safe), farther is "clear".
   std::shared_ptr<const ObstacleSet> obstacles;
   double obstacle_watch_m = 0;
+  // wind.navigator_knows_mean (docs/world.md): every predicted drone moves
+  // with this steady wind (its velocity relative to the air, as in the
+  // world); the turbulence and the gusts are never known. Off: no wind.
+  bool knows_wind = false;
+  Vec3 wind_mps = Vec3::Zero();
 };
 
 // A predicted rollout, steps 0..H (0 is the start).
