@@ -122,15 +122,18 @@ void SheepModel::accelerations(const SheepPopulation& pop, Vec3* a_out, double* 
 // the innermost loop of every rollout: the partners within reach are found
 // first, their repulsion weights computed in a loop the compiler vectorises,
 // and the sums of i stay in registers for the run.
+// The per-run scratch arrays hold at least m partners (they only grow).
+void SheepModel::grow_scratch(int m) {
+  if (static_cast<int>(near_j_.size()) >= m) return;
+  for (auto* v : {&near_d2_, &near_w_, &d2_}) v->resize(m);
+  near_j_.resize(m);
+}
+
 void SheepModel::add_partners(const SheepPopulation& pop, int i, const int* js, int m) {
   const double r2 = sensing_radius_m_ * sensing_radius_m_;
   const Vec3 pi = pop.p_m[i];
   const bool want_i = want_[i] != 0;
-  if (static_cast<int>(near_j_.size()) < m) {
-    near_j_.resize(m);
-    near_d2_.resize(m);
-    near_w_.resize(m);
-  }
+  grow_scratch(m);
   int* nj = near_j_.data();
   double* nd2 = near_d2_.data();
   double* nw = near_w_.data();
@@ -259,12 +262,7 @@ void SheepModel::add_rank_ranges(int ri, const int* ranges, int m) {
   const double xi = rx_[ri], yi = ry_[ri], zi = rz_[ri];
   int total = 0;
   for (int t = 0; t < m; ++t) total += ranges[2 * t + 1] - ranges[2 * t];
-  if (static_cast<int>(near_j_.size()) < total) {
-    near_j_.resize(total);
-    near_d2_.resize(total);
-    near_w_.resize(total);
-    d2_.resize(total);
-  }
+  grow_scratch(total);
   int* nj = near_j_.data();
   double* nd2 = near_d2_.data();
   double* d2 = d2_.data();
@@ -394,12 +392,7 @@ void SheepModel::accumulate(int ri, int c) {
 // less than passing the partner's side through memory.
 void SheepModel::sum_one_sheep(int i, int n) {
   const double r2 = sensing_radius_m_ * sensing_radius_m_;
-  if (static_cast<int>(near_j_.size()) < n) {
-    near_j_.resize(n);
-    near_d2_.resize(n);
-    near_w_.resize(n);
-    d2_.resize(n);
-  }
+  grow_scratch(n);
   int* nj = near_j_.data();
   double* nd2 = near_d2_.data();
   double* nw = near_w_.data();

@@ -150,6 +150,7 @@ class SheepModel : public LocalSheepBehaviour {
   // divisions of a run go two at a time (SSE2) and overlap.
   std::vector<int> near_j_;
   std::vector<double> near_d2_, near_w_;
+  void grow_scratch(int m);
   bool reference_kernel_ = false;
   VectorPath vector_path_ = VectorPath::Baseline;
   void (*squared_distances_)(double, double, double, const double*, const double*, const double*,
