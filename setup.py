@@ -27,7 +27,8 @@ class CMakeBuild(build_ext):
             subprocess.run(["cmake", "-S", str(SOURCE), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
                             "-DSKYHERD_PYTHON=ON", f"-DPython3_EXECUTABLE={sys.executable}"], check=True)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", "2")
-        subprocess.run(["cmake", "--build", str(build), "--target", "skyherd_python_core", "-j", jobs], check=True)
+        subprocess.run(["cmake", "--build", str(build), "--target", "skyherd_python_core", "skyherd_osmesa",
+                        "-j", jobs], check=True)
         suffix = importlib.machinery.EXTENSION_SUFFIXES[0]
         built = build / "python" / "skyherd" / ("_core" + suffix)
         if not built.exists():
@@ -37,6 +38,10 @@ class CMakeBuild(build_ext):
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(built, target)
+        # The render back end, a module opened on the first frame: beside the
+        # extension is where the renderer looks first (render/backend.cpp).
+        module = build / "render" / "libskyherd_osmesa.so"
+        shutil.copyfile(module, target.parent / module.name)
 
 
 # setuptools' own files in build-setuptools/, not in CMake's build/ or python/.

@@ -35,6 +35,9 @@ set(SKYHERD_PYTHON_INSTALL_DIR
   "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
   CACHE STRING "Where cmake --install puts the skyherd package (relative to the prefix)")
 install(TARGETS skyherd_python_core LIBRARY DESTINATION ${SKYHERD_PYTHON_INSTALL_DIR}/skyherd)
+# The render module beside the extension, where the renderer looks first
+# (render/backend.cpp), so an installed package renders without the build tree.
+install(TARGETS skyherd_osmesa LIBRARY DESTINATION ${SKYHERD_PYTHON_INSTALL_DIR}/skyherd)
 foreach(f ${SKYHERD_PYTHON_FILES})
   install(FILES skyherd/${f} DESTINATION ${SKYHERD_PYTHON_INSTALL_DIR}/skyherd)
 endforeach()

@@ -56,6 +56,13 @@ sim = skyherd.Simulation(skyherd.load_scenario('$REPO/scenarios/paper_dispersed.
 while sim.step():
     pass
 assert sim.summary()['steps'] == 10
+# render() loads the render module from beside the extension, not from the build tree.
+import skyherd.env
+env = skyherd.env.HerdingEnv('$REPO/scenarios/paper_dispersed.yaml', render_mode='rgb_array', render_size=(64, 48))
+env.reset(seed=1)
+assert env.render().shape == (48, 64, 3)
+maps = open('/proc/self/maps').read()
+assert '$WORK/venv/' in [l for l in maps.splitlines() if 'libskyherd_osmesa' in l][0], 'render module not from the venv'
 print('pip-installed package:', skyherd.__file__)")
   echo "test_install: 5 passed, 0 failed"
 else
