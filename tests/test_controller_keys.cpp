@@ -20,20 +20,7 @@ using test::contains;
 
 // Lines: 15 navigator:, 16 type, 17 start, 18 python:, 19 module, 20 class, 21 params
 const std::string kPython =
-    "seed: 7\n"
-    "dt: 0.06\n"
-    "duration: 200\n"
-    "goal:\n"
-    "  position: [0, -100, 40]\n"
-    "  radius: 5\n"
-    "sheep:\n"
-    "  count: 3\n"
-    "  placement:\n"
-    "    type: explicit\n"
-    "    positions:\n"
-    "      - [0, 0, 10]\n"
-    "      - [5, 0, 10]\n"
-    "      - [10, 0, 10]\n"
+    test::kThreeSheepHead +
     "navigator:\n"
     "  type: python\n"
     "  start: [0, 50, 10]\n"

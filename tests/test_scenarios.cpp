@@ -29,20 +29,7 @@ const std::string kPaperFile = std::string(SKYHERD_SOURCE_DIR) + "/scenarios/pap
 //  5   position     11     positions:   17   start: [0, 50, 10]
 //  6   radius       12       - [0, 0, 10]
 const std::string kBase =
-    "seed: 7\n"
-    "dt: 0.06\n"
-    "duration: 200\n"
-    "goal:\n"
-    "  position: [0, -100, 40]\n"
-    "  radius: 5\n"
-    "sheep:\n"
-    "  count: 3\n"
-    "  placement:\n"
-    "    type: explicit\n"
-    "    positions:\n"
-    "      - [0, 0, 10]\n"
-    "      - [5, 0, 10]\n"
-    "      - [10, 0, 10]\n"
+    test::kThreeSheepHead +
     "navigator:\n"
     "  type: idle\n"
     "  start: [0, 50, 10]\n";

@@ -61,6 +61,25 @@ inline std::string replace_first(std::string text, const std::string& from, cons
   return text;
 }
 
+// Lines 1-14 of a scenario with three sheep at explicit positions, for a
+// test to add its navigator: block from line 15 on (tests that check
+// error locations count on these line numbers).
+inline const std::string kThreeSheepHead =
+    "seed: 7\n"
+    "dt: 0.06\n"
+    "duration: 200\n"
+    "goal:\n"
+    "  position: [0, -100, 40]\n"
+    "  radius: 5\n"
+    "sheep:\n"
+    "  count: 3\n"
+    "  placement:\n"
+    "    type: explicit\n"
+    "    positions:\n"
+    "      - [0, 0, 10]\n"
+    "      - [5, 0, 10]\n"
+    "      - [10, 0, 10]\n";
+
 // A small valid scenario: two sheep at explicit positions, the idle
 // navigator. Lines: 1 seed, 2 dt, 3 duration, 4 goal, 5 sheep:, 6 count,
 // 7 placement:, 8 type, 9 positions, 10 navigator.
